@@ -1,0 +1,64 @@
+// rayhit: correct, numerically careful ray–plane and ray–sphere intersection.
+// The whole public API is exported from here.
+
+export type {
+  Hit,
+  Intersection,
+  Miss,
+  MissReason,
+  Plane,
+  Range,
+  Ray,
+  ReasonCode,
+  ReasonName,
+  Sphere,
+  Vec3,
+} from './types.js';
+export { REASONS, REASON_CODE } from './types.js';
+
+export { intersectRayPlane, intersectRayPlaneF32 } from './plane.js';
+export { intersectRaySphere, intersectRaySphereF32 } from './sphere.js';
+export {
+  planeSteps,
+  sphereSteps,
+  type PlaneSteps,
+  type RootChoice,
+  type SphereSteps,
+} from './steps.js';
+export {
+  sphereVariant,
+  SPHERE_VARIANTS,
+  type SphereVariantName,
+  type VariantResult,
+} from './variants.js';
+export type { Precision } from './numeric.js';
+
+export { plane, range, ray, sphere, vec3 } from './validate.js';
+export { add, at, cross, dot, length, normalize, scale, sub, v3 } from './vec3.js';
+
+export {
+  intersectRayTransformedPlane,
+  intersectRayTransformedSphere,
+  mat4Compose,
+  mat4Identity,
+  mat4Invert,
+  mat4Multiply,
+  mat4TransformPoint,
+  mat4TransformVector,
+  mat4Transpose,
+  rayToObject,
+  transformNormal,
+  type Mat4,
+} from './transform.js';
+
+export {
+  intersectPlaneBatch,
+  intersectSphereBatch,
+  type BatchOutput,
+  type RayBatch,
+} from './batch.js';
+
+// The kernels themselves, for callers who want the allocation-free form (ports, benchmarks).
+export { f32, f64, type Round } from './numeric.js';
+export { newPlaneSolution, solvePlane, type PlaneSolution } from './plane.js';
+export { newSphereSolution, solveSphere, type SphereSolution } from './sphere.js';
