@@ -1,0 +1,106 @@
+//! Ray–plane: t = n·(P₀ − O) / (n·D), with an exact zero test on the denominator.
+
+use crate::{Float, Intersection, Plane, Range, Ray, Reason, Vec3};
+
+/// Intersects `ray` with `plane`, keeping only a `t` in the closed `range`.
+///
+/// Returns the hit (`t`, `point`, the plane's unit normal, `front_face = D·n < 0`) or why
+/// not: `Parallel` when D·n = 0 with the origin off the plane (or when t is not finite),
+/// `InPlane` when the ray lies in the plane, `Behind` / `Beyond` when t is outside the range,
+/// `InvalidInput` for non-finite numbers, a zero direction or normal, or a bad range.
+/// There is no epsilon: D·n is tested against exactly zero, then t must be finite.
+///
+/// ```
+/// use rayhit::{intersect_ray_plane, Intersection, Plane, Range, Ray, Reason, Vec3};
+///
+/// let ray = Ray::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(0.0, 0.0, 2.0));
+/// let floor = Plane::new(Vec3::new(0.0, 0.0, 5.0), Vec3::new(0.0, 0.0, -3.0));
+/// match intersect_ray_plane(ray, floor, Range::default()) {
+///     Intersection::Hit { t, point, normal, front_face } => {
+///         assert_eq!(t, 2.5); // in units of |direction| = 2
+///         assert_eq!(point, Vec3::new(0.0, 0.0, 5.0));
+///         assert_eq!(normal, Vec3::new(0.0, 0.0, -1.0));
+///         assert!(front_face);
+///     }
+///     Intersection::Miss(reason) => panic!("unexpected miss: {reason}"),
+/// }
+///
+/// // Sideways along the plane: parallel, never t = ±∞.
+/// let sideways = Ray::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0));
+/// assert_eq!(
+///     intersect_ray_plane(sideways, floor, Range::default()),
+///     Intersection::Miss(Reason::Parallel)
+/// );
+/// ```
+pub fn intersect_ray_plane<F: Float>(
+    ray: Ray<F>,
+    plane: Plane<F>,
+    range: Range<F>,
+) -> Intersection<F> {
+    if ray.validate().is_err() || plane.validate().is_err() || range.validate().is_err() {
+        return Intersection::Miss(Reason::InvalidInput);
+    }
+    let (w, e_w) = difference(plane.point, ray.origin);
+    // n's scale cancels in the quotient; D's and (P₀ − O)'s come back through 2^(e_w − e_d).
+    let (n, _) = tame(plane.normal);
+    let (d, e_d) = tame(ray.direction);
+    let (w, e_w2) = tame(w);
+    let denom = n.dot(d);
+    let numer = n.dot(w);
+    if denom == F::ZERO {
+        let reason = if numer == F::ZERO {
+            Reason::InPlane
+        } else {
+            Reason::Parallel
+        };
+        return Intersection::Miss(reason);
+    }
+    // + 0 turns a −0 quotient into +0.
+    let t = (numer / denom).scale2(e_w + e_w2 - e_d) + F::ZERO;
+    if !t.is_finite() {
+        // Near-parallel: the crossing is farther than any float can say.
+        return Intersection::Miss(Reason::Parallel);
+    }
+    if t < range.t_min {
+        return Intersection::Miss(Reason::Behind);
+    }
+    if t > range.t_max {
+        return Intersection::Miss(Reason::Beyond);
+    }
+    let point = ray.at(t);
+    if !point.is_finite() {
+        // Same near-parallel case: t is finite but the crossing point is not representable.
+        return Intersection::Miss(Reason::Parallel);
+    }
+    Intersection::Hit {
+        t,
+        point,
+        normal: plane.normal.normalized(),
+        front_face: denom < F::ZERO,
+    }
+}
+
+/// `a − b`, as `(v, e)` with a − b = v·2^e; halves first if the plain difference overflows.
+#[inline]
+pub(crate) fn difference<F: Float>(a: Vec3<F>, b: Vec3<F>) -> (Vec3<F>, i32) {
+    let v = a - b;
+    if v.is_finite() {
+        (v, 0)
+    } else {
+        (a.scale2(-1) - b.scale2(-1), 1)
+    }
+}
+
+/// `(v', e)` with v = v'·2^e: a vector whose largest component lies outside 2^±(MAX_EXP − 7)/2
+/// is scaled to near 1, so no product of two components overflows or underflows; any other
+/// vector is left alone, so ordinary inputs compute exactly the textbook expression.
+#[inline]
+fn tame<F: Float>(v: Vec3<F>) -> (Vec3<F>, i32) {
+    let safe = (F::MAX_EXP - 7) / 2;
+    let e = v.max_abs().exponent();
+    if (-safe..=safe).contains(&e) {
+        (v, 0)
+    } else {
+        (v.scale2(-e), e)
+    }
+}

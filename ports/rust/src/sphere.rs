@@ -1,0 +1,114 @@
+//! Ray–sphere: the Ray Tracing Gems (ch. 7, Haines, Günther, Akenine-Möller) discriminant
+//! with the numerically stable pair of roots.
+
+use crate::plane::difference;
+use crate::{Float, Intersection, Range, Ray, Reason, Sphere};
+
+/// Intersects `ray` with `sphere`, returning the smallest root in the closed `range`.
+///
+/// With L = O − C, a = D·D, b' = D·L, c = L·L − r², the quarter discriminant is computed
+/// as Δ' = a·(r² − |L − (b'/a)·D|²), which does not cancel for a small, distant sphere;
+/// the roots are q = −(b' + sign(b')·√Δ'), t0 = q/a, t1 = c/q, ordered t0 ≤ t1.
+///
+/// Returns the hit (`t`, `point`, the outward unit normal, `front_face = D·normal < 0`,
+/// so `false` from inside) or why not: `NoRealRoots` (Δ' < 0), `Behind` (both roots
+/// < t_min), `Beyond` (no root in range, some ≥ t_min), `InvalidInput` (non-finite numbers,
+/// zero direction, radius ≤ 0, bad range). A tangent ray hits at its double root. Inputs of
+/// any finite magnitude are handled (e.g. 1e-150 to 1e150 in `f64`) by exact power-of-two
+/// scaling, which changes no rounding.
+///
+/// ```
+/// use rayhit::{intersect_ray_sphere, Intersection, Range, Ray, Reason, Sphere, Vec3};
+///
+/// let ray = Ray::new(Vec3::new(0.0, 0.0, -5.0), Vec3::new(0.0, 0.0, 1.0));
+/// let ball = Sphere::new(Vec3::new(0.0, 0.0, 0.0), 1.0);
+/// let hit = intersect_ray_sphere(ray, ball, Range::default());
+/// assert_eq!(hit.t(), Some(4.0));
+///
+/// // From inside, the hit is the exit point, seen from the back.
+/// let inside = Ray::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(0.0, 0.0, 1.0));
+/// let Intersection::Hit { t, front_face, .. } = intersect_ray_sphere(inside, ball, Range::default())
+/// else { panic!("expected the exit point") };
+/// assert_eq!((t, front_face), (1.0, false));
+///
+/// // The same sphere entirely before t_min = 10.
+/// assert_eq!(
+///     intersect_ray_sphere(ray, ball, Range::new(10.0, f64::INFINITY)),
+///     Intersection::Miss(Reason::Behind)
+/// );
+/// ```
+pub fn intersect_ray_sphere<F: Float>(
+    ray: Ray<F>,
+    sphere: Sphere<F>,
+    range: Range<F>,
+) -> Intersection<F> {
+    if ray.validate().is_err() || sphere.validate().is_err() || range.validate().is_err() {
+        return Intersection::Miss(Reason::InvalidInput);
+    }
+    // Work at a scale where |D|∞ and max(|L|∞, r) lie in [1, 2): every step below is then
+    // the unscaled one times an exact power of two, so no rounding changes, and no square
+    // overflows or underflows. t in the caller's units is t·2^(e_s − e_d).
+    let e_d = ray.direction.max_abs().exponent();
+    let d = ray.direction.scale2(-e_d);
+    let (l, e_l) = difference(ray.origin, sphere.center);
+    let r = sphere.radius.scale2(-e_l);
+    let e_s = l.max_abs().max(r).exponent();
+    let (l, r) = (l.scale2(-e_s), r.scale2(-e_s));
+    let e_s = e_s + e_l;
+
+    let a = d.dot(d);
+    let half_b = d.dot(l);
+    let c = l.dot(l) - r * r;
+    // h = L − (b'/a)·D: from the centre to the ray's closest point; Δ' = a·(r² − |h|²).
+    let h = l - d * (half_b / a);
+    // A tiny sphere far away has r and h ≪ |L|: rescale them once more so r² and |h|² do not
+    // underflow (m is a power of two with Δ' = 4^e_m·disc, so √Δ' = 2^e_m·√disc exactly).
+    let e_m = h.max_abs().max(r).exponent();
+    let (h, r) = (h.scale2(-e_m), r.scale2(-e_m));
+    let disc = a * (r * r - h.dot(h));
+    if disc < F::ZERO {
+        return Intersection::Miss(Reason::NoRealRoots);
+    }
+    let root_m = disc.sqrt();
+    let sqrt_disc = root_m.scale2(e_m);
+    let q = if half_b >= F::ZERO {
+        -(half_b + sqrt_disc)
+    } else {
+        sqrt_disc - half_b
+    };
+    let (t0, t1) = if q == F::ZERO {
+        // b' = 0 and Δ' = 0: the origin is the tangent point, a double root at 0.
+        (F::ZERO, F::ZERO)
+    } else {
+        let (x, y) = (q / a, c / q);
+        if x <= y { (x, y) } else { (y, x) }
+    };
+
+    let shift = e_s - e_d;
+    let (t0_user, t1_user) = (t0.scale2(shift), t1.scale2(shift));
+    // The root's offset from the closest approach is ∓√Δ'/a: entering for t0, leaving for t1.
+    let (offset, t) = if range.contains(t0_user) {
+        (-root_m / a, t0_user)
+    } else if range.contains(t1_user) {
+        (root_m / a, t1_user)
+    } else if t1_user < range.t_min {
+        return Intersection::Miss(Reason::Behind);
+    } else {
+        return Intersection::Miss(Reason::Beyond);
+    };
+    let t = t + F::ZERO; // −0 → +0
+    let point = ray.at(t);
+    if !point.is_finite() {
+        // Only for scenes near the float limit: a hit we cannot represent is no hit.
+        return Intersection::Miss(Reason::InvalidInput);
+    }
+    // Hit − C = h + offset·D, both at the sphere's own scale: unlike L + t·D, this does not
+    // cancel when the sphere is tiny next to its distance.
+    let normal = (h + d * offset).normalized();
+    Intersection::Hit {
+        t,
+        point,
+        normal,
+        front_face: d.dot(normal) < F::ZERO,
+    }
+}
