@@ -1,0 +1,861 @@
+/**
+ * The exact oracle: ray–sphere and ray–plane intersection decided on the exact values of the
+ * input doubles. Every double is a dyadic rational m·2^e, so L = O − C, a = D·D, b' = D·L,
+ * c = L·L − r², the quarter discriminant b'² − a·c, the plane's n·D and n·(P₀ − O) are all exact
+ * dyadics (BigInt mantissa, integer exponent). Signs and comparisons are decided exactly;
+ * irrational results (roots, points, normals) are rounded to the nearest double (or float32) by
+ * bracketing √disc between two BigInt bounds and refining until both ends round the same way.
+ *
+ * Nothing here uses floating-point arithmetic on the inputs: it is independent of the library.
+ */
+
+// ---------------------------------------------------------------------------------------------
+// Formats and exact dyadic numbers
+
+/** A binary floating-point format: precision p bits, normal exponent range [emin, emax]. */
+export interface Format {
+  readonly name: 'f64' | 'f32';
+  readonly p: number;
+  readonly emin: number;
+  readonly emax: number;
+}
+
+export const F64: Format = { name: 'f64', p: 53, emin: -1022, emax: 1023 };
+export const F32: Format = { name: 'f32', p: 24, emin: -126, emax: 127 };
+
+/** The exact value m·2^e. */
+export interface Dy {
+  readonly m: bigint;
+  readonly e: number;
+}
+
+const ZERO: Dy = { m: 0n, e: 0 };
+
+const f64buf = new DataView(new ArrayBuffer(8));
+
+/** The exact value of a finite double. */
+export function dy(x: number): Dy {
+  if (!Number.isFinite(x)) throw new RangeError(`oracle: not a finite double: ${x}`);
+  if (x === 0) return ZERO;
+  f64buf.setFloat64(0, x);
+  const hi = f64buf.getUint32(0);
+  const lo = f64buf.getUint32(4);
+  const bexp = (hi >>> 20) & 0x7ff;
+  let m = (BigInt(hi & 0xfffff) << 32n) | BigInt(lo);
+  let e: number;
+  if (bexp === 0) {
+    e = -1074; // subnormal
+  } else {
+    m |= 1n << 52n;
+    e = bexp - 1075;
+  }
+  // Strip trailing zeros so mantissas stay short for round numbers.
+  while ((m & 0xffffn) === 0n) {
+    m >>= 16n;
+    e += 16;
+  }
+  while ((m & 1n) === 0n) {
+    m >>= 1n;
+    e += 1;
+  }
+  return { m: hi >>> 31 ? -m : m, e };
+}
+
+export function dyInt(n: number | bigint): Dy {
+  return { m: BigInt(n), e: 0 };
+}
+
+export function add(a: Dy, b: Dy): Dy {
+  if (a.m === 0n) return b;
+  if (b.m === 0n) return a;
+  if (a.e === b.e) return { m: a.m + b.m, e: a.e };
+  if (a.e > b.e) return { m: (a.m << BigInt(a.e - b.e)) + b.m, e: b.e };
+  return { m: a.m + (b.m << BigInt(b.e - a.e)), e: a.e };
+}
+
+export function neg(a: Dy): Dy {
+  return { m: -a.m, e: a.e };
+}
+
+export function sub(a: Dy, b: Dy): Dy {
+  return add(a, neg(b));
+}
+
+export function mul(a: Dy, b: Dy): Dy {
+  if (a.m === 0n || b.m === 0n) return ZERO;
+  return { m: a.m * b.m, e: a.e + b.e };
+}
+
+export function sign(a: Dy): -1 | 0 | 1 {
+  return a.m > 0n ? 1 : a.m < 0n ? -1 : 0;
+}
+
+export function cmp(a: Dy, b: Dy): -1 | 0 | 1 {
+  return sign(sub(a, b));
+}
+
+export function abs(a: Dy): Dy {
+  return a.m < 0n ? neg(a) : a;
+}
+
+export function dot(a: readonly Dy[], b: readonly Dy[]): Dy {
+  let s = ZERO;
+  for (let i = 0; i < a.length; i++) s = add(s, mul(a[i]!, b[i]!));
+  return s;
+}
+
+/** Number of bits of |n| (0 for 0). */
+export function bitlen(n: bigint): number {
+  if (n < 0n) n = -n;
+  if (n === 0n) return 0;
+  const hex = n.toString(16);
+  return (hex.length - 1) * 4 + (32 - Math.clz32(parseInt(hex[0]!, 16)));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rounding an exact rational to a format (round to nearest, ties to even)
+
+/** round(num / den · 2^e) in the format, den > 0; returns a JS number (a float32 value for F32). */
+export function roundRational(num: bigint, den: bigint, e: number, fmt: Format): number {
+  if (den <= 0n) throw new RangeError('oracle: denominator must be positive');
+  if (num === 0n) return 0;
+  const negative = num < 0n;
+  const n = negative ? -num : num;
+  // floor(log2(n/den)) is bl or bl − 1.
+  let bl = bitlen(n) - bitlen(den);
+  const ge = bl >= 0 ? n >= den << BigInt(bl) : n << BigInt(-bl) >= den;
+  if (!ge) bl -= 1;
+  const E = bl + e;
+  // The result is an integer multiple of 2^qe (subnormals share the smallest quantum).
+  const qe = Math.max(E, fmt.emin) - (fmt.p - 1);
+  const sh = e - qe;
+  const num2 = sh >= 0 ? n << BigInt(sh) : n;
+  const den2 = sh >= 0 ? den : den << BigInt(-sh);
+  let q = num2 / den2;
+  const r2 = (num2 % den2) * 2n;
+  if (r2 > den2 || (r2 === den2 && (q & 1n) === 1n)) q += 1n;
+  // Overflow: q·2^qe ≥ 2^(emax+1).
+  if (bitlen(q) + qe > fmt.emax + 1) return negative ? -Infinity : Infinity;
+  const v = Number(q) * 2 ** qe;
+  return negative ? -v : v;
+}
+
+/** The exact dyadic rounded to the format. */
+export function roundDy(a: Dy, fmt: Format = F64): number {
+  return roundRational(a.m, 1n, a.e, fmt);
+}
+
+/** round(a / b) for dyadics, b ≠ 0. */
+export function roundQuot(a: Dy, b: Dy, fmt: Format = F64): number {
+  if (b.m === 0n) throw new RangeError('oracle: division by zero');
+  const s = b.m < 0n ? -1n : 1n;
+  return roundRational(a.m * s, b.m * s, a.e - b.e, fmt);
+}
+
+/** Whether a dyadic is exactly representable in the format. */
+export function representable(a: Dy, fmt: Format = F64): boolean {
+  const r = roundDy(a, fmt);
+  return Number.isFinite(r) && cmp(dy(r), a) === 0;
+}
+
+/** Whether a/b is exactly representable in the format. */
+export function quotRepresentable(a: Dy, b: Dy, fmt: Format = F64): boolean {
+  const r = roundQuot(a, b, fmt);
+  return Number.isFinite(r) && cmp(mul(dy(r), b), a) === 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Square roots
+
+/** floor(√n) for n ≥ 0 (Newton's method from an over-estimate). */
+export function isqrt(n: bigint): bigint {
+  if (n < 0n) throw new RangeError('oracle: isqrt of a negative number');
+  if (n < 2n) return n;
+  let x = 1n << BigInt((bitlen(n) + 1) >> 1);
+  for (;;) {
+    const y = (x + n / x) >> 1n;
+    if (y >= x) return x;
+    x = y;
+  }
+}
+
+interface SqrtBounds {
+  readonly lo: Dy;
+  readonly hi: Dy;
+  readonly exact: boolean;
+}
+
+/** lo ≤ √s ≤ hi with at least `bits` significant bits; exact when s is a perfect square. */
+export function sqrtBounds(s: Dy, bits: number): SqrtBounds {
+  if (s.m < 0n) throw new RangeError('oracle: square root of a negative number');
+  if (s.m === 0n) return { lo: ZERO, hi: ZERO, exact: true };
+  let m = s.m;
+  let e = s.e;
+  if (e & 1) {
+    m <<= 1n;
+    e -= 1;
+  }
+  const k = Math.max(0, Math.ceil((2 * bits - bitlen(m)) / 2));
+  const M = m << BigInt(2 * k);
+  const r = isqrt(M);
+  const exact = r * r === M;
+  const ex = e / 2 - k;
+  return { lo: { m: r, e: ex }, hi: { m: exact ? r : r + 1n, e: ex }, exact };
+}
+
+/** Whether s ≥ 0 is the square of a dyadic; if so, its root. */
+export function exactSqrt(s: Dy): Dy | null {
+  const b = sqrtBounds(s, 0);
+  return b.exact ? b.lo : null;
+}
+
+/**
+ * round((A + B·√S) / den) in the format, den ≠ 0, S ≥ 0. √S is bracketed with ≥ 100 bits and
+ * refined until both ends of the bracket round to the same value (A + B·√S is irrational unless
+ * S is a perfect square, so it never lies on a rounding boundary and the loop ends).
+ */
+export function roundSqrtExpr(A: Dy, B: Dy, S: Dy, den: Dy, fmt: Format = F64): number {
+  if (B.m === 0n || S.m === 0n) return roundQuot(A, den, fmt);
+  for (let bits = 112; ; bits *= 2) {
+    const sb = sqrtBounds(S, bits);
+    const x1 = roundQuot(add(A, mul(B, sb.lo)), den, fmt);
+    if (sb.exact) return x1;
+    const x2 = roundQuot(add(A, mul(B, sb.hi)), den, fmt);
+    if (Object.is(x1, x2)) return x1;
+    if (bits > 1 << 20) throw new Error('oracle: square-root refinement did not converge');
+  }
+}
+
+/** sign(A + B·√S), S ≥ 0, decided exactly. */
+export function signSqrtExpr(A: Dy, B: Dy, S: Dy): -1 | 0 | 1 {
+  const sa = sign(A);
+  const sbs = S.m === 0n ? 0 : sign(B);
+  if (sbs === 0) return sa;
+  if (sa === 0 || sa === sbs) return sbs;
+  // Opposite signs: compare A² with B²·S.
+  const d = cmp(mul(A, A), mul(mul(B, B), S));
+  return d === 0 ? 0 : d > 0 ? sa : sbs;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Inputs and results
+
+export type V3 = readonly [number, number, number];
+
+export interface SphereInput {
+  readonly origin: V3;
+  readonly direction: V3;
+  readonly center: V3;
+  readonly radius: number;
+  readonly tMin: number;
+  readonly tMax: number;
+}
+
+export interface PlaneInput {
+  readonly origin: V3;
+  readonly direction: V3;
+  readonly point: V3;
+  readonly normal: V3;
+  readonly tMin: number;
+  readonly tMax: number;
+}
+
+export const REASONS = [
+  'hit',
+  'parallel',
+  'in-plane',
+  'no-real-roots',
+  'behind',
+  'beyond',
+  'invalid-input',
+] as const;
+export type Reason = (typeof REASONS)[number];
+
+export interface HitResult {
+  readonly hit: true;
+  readonly reason: 'hit';
+  readonly t: number;
+  readonly point: V3;
+  readonly normal: V3;
+  readonly frontFace: boolean;
+}
+
+export interface MissResult {
+  readonly hit: false;
+  readonly reason: Exclude<Reason, 'hit'>;
+}
+
+export type Result = HitResult | MissResult;
+
+export interface SphereIntermediate {
+  readonly a: number;
+  readonly halfB: number;
+  readonly c: number;
+  readonly disc: number;
+  readonly t0?: number;
+  readonly t1?: number;
+}
+
+export interface PlaneIntermediate {
+  readonly denom: number;
+  readonly numer: number;
+  readonly t?: number;
+}
+
+/** A root of the sphere quadratic: (−b' + s·√disc)/a, s = −1 for t0 and +1 for t1. */
+interface Root {
+  readonly s: -1 | 1;
+}
+
+/** The exact quantities of a valid sphere scene. */
+export interface SphereExact {
+  readonly O: readonly Dy[];
+  readonly D: readonly Dy[];
+  readonly C: readonly Dy[];
+  readonly r: Dy;
+  readonly L: readonly Dy[];
+  readonly a: Dy;
+  readonly halfB: Dy;
+  readonly c: Dy;
+  readonly disc: Dy;
+  readonly tMin: number;
+  readonly tMax: number;
+}
+
+export interface SphereSolution {
+  readonly fmt: Format;
+  readonly valid: boolean;
+  readonly result: Result;
+  readonly intermediate?: SphereIntermediate;
+  /** Which root was chosen (for a hit). */
+  readonly chosen?: 't0' | 't1';
+  /** ρ = disc / (a·r²) = (r² − h²)/r², h the distance from the centre to the line. */
+  readonly rho?: number;
+  /** |L| + r, the scene's scale. */
+  readonly scale?: number;
+  /** |D| (rounded). */
+  readonly dirLength?: number;
+  readonly exact?: SphereExact;
+}
+
+export interface PlaneExact {
+  readonly O: readonly Dy[];
+  readonly D: readonly Dy[];
+  readonly P: readonly Dy[];
+  readonly n: readonly Dy[];
+  readonly denom: Dy;
+  readonly numer: Dy;
+  readonly tMin: number;
+  readonly tMax: number;
+}
+
+export interface PlaneSolution {
+  readonly fmt: Format;
+  readonly valid: boolean;
+  readonly result: Result;
+  readonly intermediate?: PlaneIntermediate;
+  /** κ = |n·D| / (|n||D|), the cosine between ray and normal. */
+  readonly kappa?: number;
+  /** |O| + |P₀|, the scene's scale. */
+  readonly scale?: number;
+  readonly dirLength?: number;
+  readonly exact?: PlaneExact;
+}
+
+const INVALID: MissResult = { hit: false, reason: 'invalid-input' };
+
+const isFiniteV3 = (v: V3): boolean => v.every((x) => Number.isFinite(x));
+const isZeroV3 = (v: V3): boolean => v.every((x) => x === 0);
+
+/** Math.fround on every input: the scene a float32 implementation sees. */
+export function toF32<T extends SphereInput | PlaneInput>(input: T): T {
+  const f = (v: V3): V3 => [Math.fround(v[0]), Math.fround(v[1]), Math.fround(v[2])];
+  const out: Record<string, unknown> = {};
+  for (const [k, v] of Object.entries(input)) {
+    out[k] = Array.isArray(v) ? f(v as unknown as V3) : Math.fround(v as number);
+  }
+  return out as T;
+}
+
+function validRange(tMin: number, tMax: number): boolean {
+  // ±Infinity are allowed bounds; NaN and an empty interval are not.
+  return !Number.isNaN(tMin) && !Number.isNaN(tMax) && tMin <= tMax;
+}
+
+/** t ≥ m exactly, for the root (−b' + s√disc)/a (a > 0) and a bound m (possibly ±∞). */
+function rootGe(x: SphereExact, root: Root, m: number): boolean {
+  if (m === -Infinity) return true;
+  if (m === Infinity) return false;
+  // −b' + s√disc ≥ m·a  ⇔  s√disc − (m·a + b') ≥ 0
+  const k = add(mul(dy(m), x.a), x.halfB);
+  return signSqrtExpr(neg(k), dyInt(root.s), x.disc) >= 0;
+}
+
+function rootLe(x: SphereExact, root: Root, m: number): boolean {
+  if (m === Infinity) return true;
+  if (m === -Infinity) return false;
+  const k = add(mul(dy(m), x.a), x.halfB);
+  return signSqrtExpr(neg(k), dyInt(root.s), x.disc) <= 0;
+}
+
+function rootValue(x: SphereExact, root: Root, fmt: Format): number {
+  return roundSqrtExpr(neg(x.halfB), dyInt(root.s), x.disc, x.a, fmt);
+}
+
+function norm3(v: readonly Dy[]): number {
+  return Math.sqrt(v.reduce((s, c) => s + roundDy(c) ** 2, 0));
+}
+
+/** |v| as a double, robust to overflow of the squares. */
+function length3(v: readonly Dy[]): number {
+  const n = norm3(v);
+  if (Number.isFinite(n) && n > 1e-150) return n;
+  const big = v.reduce((mx, c) => Math.max(mx, Math.abs(roundDy(c))), 0);
+  if (big === 0) return 0;
+  return big * Math.hypot(...v.map((c) => roundDy(c) / big));
+}
+
+export function sphereExact(input: SphereInput): SphereExact | null {
+  const { origin, direction, center, radius, tMin, tMax } = input;
+  if (!isFiniteV3(origin) || !isFiniteV3(direction) || !isFiniteV3(center)) return null;
+  if (!Number.isFinite(radius) || !(radius > 0) || isZeroV3(direction)) return null;
+  if (!validRange(tMin, tMax)) return null;
+  const O = origin.map(dy);
+  const D = direction.map(dy);
+  const C = center.map(dy);
+  const r = dy(radius);
+  const L = O.map((o, i) => sub(o, C[i]!));
+  const a = dot(D, D);
+  const halfB = dot(D, L);
+  const c = sub(dot(L, L), mul(r, r));
+  const disc = sub(mul(halfB, halfB), mul(a, c));
+  return { O, D, C, r, L, a, halfB, c, disc, tMin, tMax };
+}
+
+/** The sphere hit at a root, every component computed exactly and then rounded. */
+function sphereHit(x: SphereExact, root: Root, fmt: Format): HitResult {
+  const t = rootValue(x, root, fmt);
+  const s = dyInt(root.s);
+  // P_i = O_i + t·D_i = (a·O_i − b'·D_i + s·D_i·√disc) / a
+  const point = x.O.map((o, i) =>
+    roundSqrtExpr(sub(mul(x.a, o), mul(x.halfB, x.D[i]!)), mul(s, x.D[i]!), x.disc, x.a, fmt),
+  ) as unknown as V3;
+  // N_i = (L_i + t·D_i) / r = (a·L_i − b'·D_i + s·D_i·√disc) / (a·r)
+  const ar = mul(x.a, x.r);
+  const normal = x.L.map((l, i) =>
+    roundSqrtExpr(sub(mul(x.a, l), mul(x.halfB, x.D[i]!)), mul(s, x.D[i]!), x.disc, ar, fmt),
+  ) as unknown as V3;
+  // D·N = (b' + t·a)/r = s·√disc/r: negative (front face) only for t0 with disc > 0.
+  const frontFace = root.s === -1 && x.disc.m > 0n;
+  return {
+    hit: true,
+    reason: 'hit',
+    t: clean(t),
+    point: cleanV(point),
+    normal: cleanV(normal),
+    frontFace,
+  };
+}
+
+const clean = (v: number): number => (v === 0 ? 0 : v);
+const cleanV = (v: V3): V3 => [clean(v[0]), clean(v[1]), clean(v[2])];
+
+/** Classification of a sphere scene from its exact quantities (disc sign may be overridden). */
+export function classifySphere(
+  x: SphereExact,
+  fmt: Format,
+  discSign: -1 | 0 | 1 = sign(x.disc),
+): { result: Result; chosen?: 't0' | 't1' } {
+  if (discSign < 0) return { result: { hit: false, reason: 'no-real-roots' } };
+  const xx = discSign === 0 && x.disc.m !== 0n ? { ...x, disc: ZERO } : x;
+  const r0: Root = { s: -1 };
+  const r1: Root = { s: 1 };
+  const pick = (root: Root, name: 't0' | 't1') => {
+    // A root that rounds to ±∞ is not a hit (never a non-finite t); it lies past any finite t.
+    if (!Number.isFinite(rootValue(xx, root, fmt))) return null;
+    return { result: sphereHit(xx, root, fmt), chosen: name };
+  };
+  if (rootGe(xx, r0, x.tMin) && rootLe(xx, r0, x.tMax)) {
+    const h = pick(r0, 't0');
+    if (h) return h;
+    return { result: { hit: false, reason: 'beyond' } };
+  }
+  if (rootGe(xx, r1, x.tMin) && rootLe(xx, r1, x.tMax)) {
+    const h = pick(r1, 't1');
+    if (h) return h;
+    return { result: { hit: false, reason: 'beyond' } };
+  }
+  if (!rootGe(xx, r1, x.tMin)) return { result: { hit: false, reason: 'behind' } };
+  return { result: { hit: false, reason: 'beyond' } };
+}
+
+/** Solve ray–sphere exactly; `fmt` selects the output rounding (F32 also rounds the inputs). */
+export function solveSphere(input: SphereInput, fmt: Format = F64): SphereSolution {
+  const inp = fmt === F32 ? toF32(input) : input;
+  const x = sphereExact(inp);
+  if (!x) return { fmt, valid: false, result: INVALID };
+  const { result, chosen } = classifySphere(x, fmt);
+  const dsign = sign(x.disc);
+  const intermediate: SphereIntermediate = {
+    a: roundDy(x.a, fmt),
+    halfB: clean(roundDy(x.halfB, fmt)),
+    c: clean(roundDy(x.c, fmt)),
+    disc: clean(roundDy(x.disc, fmt)),
+    ...(dsign >= 0
+      ? { t0: clean(rootValue(x, { s: -1 }, fmt)), t1: clean(rootValue(x, { s: 1 }, fmt)) }
+      : {}),
+  };
+  const rsq = mul(x.r, x.r);
+  const rho = roundQuot(x.disc, mul(x.a, rsq));
+  const scale = length3(x.L) + inp.radius;
+  return {
+    fmt,
+    valid: true,
+    result,
+    intermediate,
+    ...(chosen ? { chosen } : {}),
+    rho: clean(rho),
+    scale,
+    dirLength: length3(x.D),
+    exact: x,
+  };
+}
+
+export function planeExact(input: PlaneInput): PlaneExact | null {
+  const { origin, direction, point, normal, tMin, tMax } = input;
+  if (!isFiniteV3(origin) || !isFiniteV3(direction) || !isFiniteV3(point) || !isFiniteV3(normal))
+    return null;
+  if (isZeroV3(direction) || isZeroV3(normal) || !validRange(tMin, tMax)) return null;
+  const O = origin.map(dy);
+  const D = direction.map(dy);
+  const P = point.map(dy);
+  const n = normal.map(dy);
+  const denom = dot(n, D);
+  const numer = dot(
+    n,
+    P.map((p, i) => sub(p, O[i]!)),
+  );
+  return { O, D, P, n, denom, numer, tMin, tMax };
+}
+
+/** t = numer/denom compared exactly with a bound m: sign(numer/denom − m). */
+function planeCmp(x: PlaneExact, m: number): -1 | 0 | 1 {
+  if (m === Infinity) return -1;
+  if (m === -Infinity) return 1;
+  const s = sign(sub(x.numer, mul(dy(m), x.denom)));
+  return (sign(x.denom) < 0 ? -s : s) as -1 | 0 | 1;
+}
+
+export function classifyPlane(x: PlaneExact, fmt: Format): Result {
+  if (x.denom.m === 0n) {
+    return { hit: false, reason: x.numer.m === 0n ? 'in-plane' : 'parallel' };
+  }
+  const t = roundQuot(x.numer, x.denom, fmt);
+  // Near-parallel: a t that overflows the format is reported as parallel, never as a hit.
+  if (!Number.isFinite(t)) return { hit: false, reason: 'parallel' };
+  if (planeCmp(x, x.tMin) < 0) return { hit: false, reason: 'behind' };
+  if (planeCmp(x, x.tMax) > 0) return { hit: false, reason: 'beyond' };
+  // P_i = O_i + (numer/denom)·D_i = (denom·O_i + numer·D_i) / denom
+  const point = x.O.map((o, i) =>
+    roundQuot(add(mul(x.denom, o), mul(x.numer, x.D[i]!)), x.denom, fmt),
+  ) as unknown as V3;
+  const nn = dot(x.n, x.n);
+  // N_i = n_i / |n| = n_i·√(n·n) / (n·n)
+  const normal = x.n.map((c) => roundSqrtExpr(ZERO, c, nn, nn, fmt)) as unknown as V3;
+  return {
+    hit: true,
+    reason: 'hit',
+    t: clean(t),
+    point: cleanV(point),
+    normal: cleanV(normal),
+    frontFace: x.denom.m < 0n,
+  };
+}
+
+/** Solve ray–plane exactly; `fmt` selects the output rounding (F32 also rounds the inputs). */
+export function solvePlane(input: PlaneInput, fmt: Format = F64): PlaneSolution {
+  const inp = fmt === F32 ? toF32(input) : input;
+  const x = planeExact(inp);
+  if (!x) return { fmt, valid: false, result: INVALID };
+  const result = classifyPlane(x, fmt);
+  const intermediate: PlaneIntermediate = {
+    denom: clean(roundDy(x.denom, fmt)),
+    numer: clean(roundDy(x.numer, fmt)),
+    ...(x.denom.m !== 0n ? { t: clean(roundQuot(x.numer, x.denom, fmt)) } : {}),
+  };
+  const nl = length3(x.n);
+  const dl = length3(x.D);
+  const kappa = Math.abs(roundDy(x.denom)) / nl / dl;
+  return {
+    fmt,
+    valid: true,
+    result,
+    intermediate,
+    kappa,
+    scale: length3(x.O) + length3(x.P),
+    dirLength: dl,
+    exact: x,
+  };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Tolerances (one definition, used by the vectors and by the property tests)
+
+/** The unit in the last place of |x| in the format (the smallest subnormal for 0). */
+export function ulp(x: number, fmt: Format = F64): number {
+  const ax = Math.abs(x);
+  if (!Number.isFinite(ax)) return Infinity;
+  const minQ = 2 ** (fmt.emin - fmt.p + 1);
+  if (ax === 0) return minQ;
+  const e = Math.floor(Math.log2(ax));
+  // log2 can be off by one near powers of two; correct it.
+  const ee = 2 ** e > ax ? e - 1 : 2 ** (e + 1) <= ax ? e + 1 : e;
+  return Math.max(2 ** (Math.max(ee, fmt.emin) - fmt.p + 1), minQ);
+}
+
+/** The unit roundoff 2^-p of the format. */
+export const unitRoundoff = (fmt: Format): number => 2 ** -fmt.p;
+
+/** Multiplier on the scene's ulp: the stated bound is 64 ulps of the scale. */
+export const ULPS = 64;
+
+export interface Tolerance {
+  /** |t − t_exp| ≤ t */
+  readonly t: number;
+  /** each point component within this */
+  readonly point: number;
+  /** each normal component within this */
+  readonly normal: number;
+  /** bound on the position error along the ray, |Δt|·|D| */
+  readonly along: number;
+}
+
+/**
+ * The sphere's grazing band: |ρ| ≤ bandRho means the sign of the discriminant is within what
+ * a careful (RTG-form) implementation can resolve: 64·u·(|L| + r)/r, u the unit roundoff.
+ */
+export function sphereBandRho(sol: SphereSolution): number {
+  const x = sol.exact!;
+  const r = Math.abs(roundDy(x.r));
+  return ULPS * unitRoundoff(sol.fmt) * (sol.scale! / r);
+}
+
+/** Per-case tolerance for a sphere solution (the formulas are in vectors/README.md). */
+export function sphereTolerance(sol: SphereSolution): Tolerance {
+  const x = sol.exact!;
+  const fmt = sol.fmt;
+  const u = unitRoundoff(fmt);
+  const r = roundDy(x.r);
+  const S = sol.scale!;
+  const band = sphereBandRho(sol);
+  const rho = Math.abs(sol.rho!);
+  // 64 ulps of the scale, widened as 1/√ρ near grazing (capped at ρ = 0 by the band).
+  const along = ULPS * ulp(S, fmt) + (r * band) / Math.sqrt(rho + band);
+  const dl = sol.dirLength!;
+  const t = sol.result.hit ? sol.result.t : 0;
+  const oMax = Math.max(...x.O.map((c) => Math.abs(roundDy(c))));
+  const dMax = Math.max(...x.D.map((c) => Math.abs(roundDy(c))));
+  const point = along + 4 * ulp(oMax + Math.abs(t) * dMax, fmt);
+  const normal = (point + 4 * ulp(S, fmt)) / r + 8 * u;
+  return { t: along / dl, point, normal, along };
+}
+
+/** Σ|a_i·b_i| for a 3-vector dot product, as a double: the scale of its rounding error. */
+function absDot(a: readonly Dy[], b: readonly Dy[]): number {
+  return a.reduce((s, ai, i) => s + Math.abs(roundDy(mul(ai, b[i]!))), 0);
+}
+
+/**
+ * Per-case tolerance for a plane solution. First-order error of t = numer/denom:
+ * |Δnumer| ≲ u·Σ|n_i|(|P_i| + |O_i|), |Δdenom| ≲ u·Σ|n_i·D_i|, so
+ * along = 64·2u·(Σ|n_i|(|P_i| + |O_i|) + |t|·Σ|n_i·D_i|)·|D| / |n·D|
+ * — 64 ulps of the scale for a ray that meets the plane squarely, widening as the dot products
+ * cancel (near-parallel with an inexact n·D).
+ */
+export function planeTolerance(sol: PlaneSolution): Tolerance {
+  const x = sol.exact!;
+  const fmt = sol.fmt;
+  const u = unitRoundoff(fmt);
+  const dl = sol.dirLength!;
+  const denom = Math.abs(roundDy(x.denom));
+  const t = x.denom.m === 0n ? 0 : Math.abs(roundQuot(x.numer, x.denom));
+  const spread = x.n.reduce(
+    (s, ni, i) =>
+      s + Math.abs(roundDy(ni)) * (Math.abs(roundDy(x.P[i]!)) + Math.abs(roundDy(x.O[i]!))),
+    0,
+  );
+  const raw = denom > 0 ? (ULPS * 2 * u * (spread + t * absDot(x.n, x.D)) * dl) / denom : 0;
+  const along = Number.isFinite(raw) ? raw : Number.MAX_VALUE;
+  const oMax = Math.max(...x.O.map((c) => Math.abs(roundDy(c))));
+  const dMax = Math.max(...x.D.map((c) => Math.abs(roundDy(c))));
+  const point = Math.min(along + 4 * ulp(oMax + t * dMax, fmt), Number.MAX_VALUE);
+  return { t: along / dl, point, normal: 8 * u, along };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ambiguity: where rounding may honestly decide either way
+
+function allRepresentable(xs: readonly Dy[], fmt: Format): boolean {
+  return xs.every((v) => representable(v, fmt));
+}
+
+/** Partial sums of a 3-term dot product (what an implementation rounds). */
+function dotPartials(a: readonly Dy[], b: readonly Dy[]): Dy[] {
+  const p0 = mul(a[0]!, b[0]!);
+  const p1 = mul(a[1]!, b[1]!);
+  const p2 = mul(a[2]!, b[2]!);
+  return [p0, p1, p2, add(p0, p1), add(add(p0, p1), p2)];
+}
+
+/**
+ * Whether every quantity the RTG and half-b formulas round is exactly representable, so any
+ * careful implementation computes the classification-relevant values without error.
+ */
+export function sphereExactChain(x: SphereExact, fmt: Format): boolean {
+  const base = [
+    ...x.L,
+    ...dotPartials(x.D, x.D),
+    ...dotPartials(x.D, x.L),
+    ...dotPartials(x.L, x.L),
+    mul(x.r, x.r),
+    x.c,
+    mul(x.halfB, x.halfB),
+    mul(x.a, x.c),
+    x.disc,
+  ];
+  if (!allRepresentable(base, fmt)) return false;
+  if (!quotRepresentable(x.halfB, x.a, fmt)) return false;
+  const f = dy(roundQuot(x.halfB, x.a, fmt));
+  const fD = x.D.map((d) => mul(f, d));
+  const Lp = x.L.map((l, i) => sub(l, fD[i]!));
+  const lp2 = dot(Lp, Lp);
+  const rtg = [...fD, ...Lp, ...dotPartials(Lp, Lp), sub(mul(x.r, x.r), lp2)];
+  if (!allRepresentable(rtg, fmt)) return false;
+  if (x.disc.m < 0n) return true;
+  const sq = exactSqrt(x.disc);
+  if (!sq || !representable(sq, fmt)) return false;
+  // q = −(b' + sign(b')·√disc); t0, t1 = q/a and c/q.
+  const q = neg(add(x.halfB, x.halfB.m < 0n ? neg(sq) : sq));
+  if (!representable(q, fmt)) return false;
+  const roots = [add(neg(x.halfB), neg(sq)), add(neg(x.halfB), sq)];
+  return roots.every((rt) => quotRepresentable(rt, x.a, fmt));
+}
+
+export function planeExactChain(x: PlaneExact, fmt: Format): boolean {
+  const d = x.P.map((p, i) => sub(p, x.O[i]!));
+  const qs = [...d, ...dotPartials(x.n, d), ...dotPartials(x.n, x.D)];
+  if (!allRepresentable(qs, fmt)) return false;
+  return x.denom.m === 0n || quotRepresentable(x.numer, x.denom, fmt);
+}
+
+export interface Analysis {
+  readonly tolerance: Tolerance;
+  /** every rounded quantity is exact: no rounding can change the classification */
+  readonly exactChain: boolean;
+  /** within the grazing band (sphere) or the near-parallel band (plane) */
+  readonly band: boolean;
+  /** a root within the t tolerance of tMin or tMax */
+  readonly rangeEdge: boolean;
+  /** the other result a correct implementation may return, if any */
+  readonly alternative?: Result;
+  /** frontFace of the hit is within rounding of 0 = D·N */
+  readonly frontFaceEither: boolean;
+}
+
+const sameResult = (a: Result, b: Result): boolean =>
+  a.reason === b.reason && (!a.hit || !b.hit || Object.is(a.t, b.t));
+
+/** Ranges with one bound moved just past a nearby root, so that root changes sides. */
+function shiftedRanges(
+  tMin: number,
+  tMax: number,
+  roots: readonly number[],
+  tolT: number,
+): { tMin: number; tMax: number }[] {
+  const out: { tMin: number; tMax: number }[] = [];
+  // Both directions: the rounded root may sit exactly on the bound.
+  for (const t of roots) {
+    if (Number.isFinite(tMin) && Math.abs(t - tMin) <= tolT) {
+      out.push({ tMin: t + 2 * tolT, tMax }, { tMin: t - 2 * tolT, tMax });
+    }
+    if (Number.isFinite(tMax) && Math.abs(t - tMax) <= tolT) {
+      out.push({ tMin, tMax: t - 2 * tolT }, { tMin, tMax: t + 2 * tolT });
+    }
+  }
+  return out.filter((r) => r.tMin <= r.tMax);
+}
+
+export function analyzeSphere(sol: SphereSolution): Analysis | null {
+  if (!sol.valid) return null;
+  const x = sol.exact!;
+  const fmt = sol.fmt;
+  const tolerance = sphereTolerance(sol);
+  const exactChain = sphereExactChain(x, fmt);
+  const bandRho = sphereBandRho(sol);
+  const band = !exactChain && Math.abs(sol.rho!) <= bandRho;
+  let alternative: Result | undefined;
+  if (band) {
+    alternative = classifySphere(x, fmt, sign(x.disc) >= 0 ? -1 : 0).result;
+  }
+  // Roots (the double root −b'/a when grazing below zero) near the bounds.
+  const roots: number[] = [];
+  if (sign(x.disc) >= 0) roots.push(sol.intermediate!.t0!, sol.intermediate!.t1!);
+  else if (band) roots.push(roundQuot(neg(x.halfB), x.a));
+  let rangeEdge = false;
+  if (!exactChain) {
+    for (const nr of shiftedRanges(x.tMin, x.tMax, roots, tolerance.t)) {
+      rangeEdge = true;
+      if (!alternative) {
+        const alt = classifySphere({ ...x, ...nr }, fmt).result;
+        if (!sameResult(alt, sol.result)) alternative = alt;
+      }
+    }
+  }
+  if (alternative && sameResult(alternative, sol.result)) alternative = undefined;
+  const frontFaceEither =
+    sol.result.hit && !exactChain && Math.sqrt(Math.abs(sol.rho!)) <= 2 * tolerance.normal;
+  return {
+    tolerance,
+    exactChain,
+    band,
+    rangeEdge,
+    ...(alternative ? { alternative } : {}),
+    frontFaceEither,
+  };
+}
+
+export function analyzePlane(sol: PlaneSolution): Analysis | null {
+  if (!sol.valid) return null;
+  const x = sol.exact!;
+  const fmt = sol.fmt;
+  const tolerance = planeTolerance(sol);
+  const exactChain = planeExactChain(x, fmt);
+  const u = unitRoundoff(fmt);
+  // n·D is computed with error ≲ 3u·Σ|n_i·D_i|: below 8u of that its sign is rounding.
+  const denomExact = allRepresentable(dotPartials(x.n, x.D), fmt);
+  const band = !denomExact && Math.abs(roundDy(x.denom)) <= 8 * u * absDot(x.n, x.D);
+  let alternative: Result | undefined;
+  if (band && sol.result.hit) {
+    alternative = { hit: false, reason: 'parallel' };
+  }
+  let rangeEdge = false;
+  const t = sol.intermediate!.t;
+  if (!exactChain && t !== undefined && Number.isFinite(t)) {
+    for (const nr of shiftedRanges(x.tMin, x.tMax, [t], tolerance.t)) {
+      rangeEdge = true;
+      if (!alternative) {
+        const alt = classifyPlane({ ...x, ...nr }, fmt);
+        if (!sameResult(alt, sol.result)) alternative = alt;
+      }
+    }
+  }
+  const frontFaceEither = sol.result.hit && band;
+  return {
+    tolerance,
+    exactChain,
+    band,
+    rangeEdge,
+    ...(alternative ? { alternative } : {}),
+    frontFaceEither,
+  };
+}
