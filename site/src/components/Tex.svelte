@@ -1,0 +1,61 @@
+<script lang="ts">
+  // Renders one TeX string with KaTeX into this element (katex.render builds DOM nodes; no
+  // innerHTML). Re-renders only when the string changes.
+  import katex from 'katex';
+
+  let {
+    tex,
+    display = false,
+    label,
+  }: { tex: string; display?: boolean; label?: string } = $props();
+
+  let el: HTMLElement | undefined = $state();
+  let rendered: string | null = null;
+  let failed = $state(false);
+
+  $effect(() => {
+    const target = el;
+    if (!target || tex === rendered) return;
+    rendered = tex;
+    try {
+      katex.render(tex, target, {
+        displayMode: display,
+        trust: false,
+        strict: 'error',
+        throwOnError: true,
+        output: 'htmlAndMathml',
+      });
+      failed = false;
+    } catch (err) {
+      if (import.meta.env.DEV) throw err;
+      // Production: show the source as plain text rather than a broken formula.
+      target.textContent = tex;
+      failed = true;
+    }
+  });
+</script>
+
+<span
+  bind:this={el}
+  class="tex"
+  class:display
+  class:tex-error={failed}
+  aria-label={label}
+  role={label ? 'math' : undefined}
+></span>
+
+<style>
+  .tex {
+    max-width: 100%;
+  }
+  .display {
+    display: block;
+    overflow-x: auto;
+    overflow-y: hidden;
+    padding: 0.15rem 0;
+  }
+  .tex-error {
+    font-family: ui-monospace, monospace;
+    color: #8a1c1c;
+  }
+</style>

@@ -1,0 +1,144 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import katex from 'katex';
+import { PRESETS } from '../state/presets';
+import { DEFAULT_SCENE } from '../state/scene';
+import { HIGHLIGHT_BACKGROUND, PAGE_BACKGROUND, TERM_COLOR, contrast } from './colors';
+import { fmt, plain } from './fmt';
+import { geometricDerivation } from './geometric';
+import { planeDerivation } from './plane';
+import { rayDerivation } from './ray';
+import { sphereDerivation } from './sphere';
+import { transformDerivation } from './transform';
+import type { Step } from './types';
+
+const seed = Number(process.env.FC_SEED ?? Date.now() % 2 ** 31);
+const SAFE = /^-?(\d+(\.\d+)?( \\times 10\^\{-?\d+\})?|\\infty|\\mathrm\{NaN\})$/;
+
+function render(tex: string): void {
+  katex.renderToString(tex, {
+    trust: false,
+    strict: 'error',
+    throwOnError: true,
+    displayMode: true,
+  });
+}
+
+describe('fmt', () => {
+  it('formats the awkward values as TeX', () => {
+    expect(fmt(-0)).toBe('-0');
+    expect(fmt(0)).toBe('0');
+    expect(fmt(Infinity)).toBe('\\infty');
+    expect(fmt(-Infinity)).toBe('-\\infty');
+    expect(fmt(NaN)).toBe('\\mathrm{NaN}');
+    expect(fmt(1e-150)).toBe('1 \\times 10^{-150}');
+    expect(fmt(1e150)).toBe('1 \\times 10^{150}');
+    expect(fmt(-1.5e-7)).toBe('-1.5 \\times 10^{-7}');
+    expect(fmt(2.5)).toBe('2.5');
+    expect(fmt(1 / 3)).toBe('0.333333');
+    expect(fmt(999999.9)).toBe('1 \\times 10^{6}');
+    expect(fmt(0.1 + 0.2, 'exact')).toBe('0.30000000000000004');
+    expect(fmt(4096.000000000001, 'exact')).toBe('4096.000000000001');
+    expect(plain(-2e-9)).toBe('−2×10^-9');
+  });
+
+  it('only ever emits digits, a sign, a point and fixed macros, and KaTeX accepts it (property)', () => {
+    console.log(`fmt property: seed ${seed} (rerun with FC_SEED=${seed})`);
+    fc.assert(
+      fc.property(
+        fc.double(),
+        fc.oneof(fc.integer({ min: 1, max: 17 }), fc.constant('exact' as const)),
+        (x, d) => {
+          const s = fmt(x, d);
+          expect(s).toMatch(SAFE);
+          render(s);
+        },
+      ),
+      { seed, numRuns: 2000 },
+    );
+  });
+});
+
+describe('term colours', () => {
+  for (const [term, colour] of Object.entries(TERM_COLOR)) {
+    it(`${term} (${colour}) passes WCAG AA on the page and on the highlight`, () => {
+      expect(contrast(colour, PAGE_BACKGROUND)).toBeGreaterThanOrEqual(4.5);
+      expect(contrast(colour, HIGHLIGHT_BACKGROUND)).toBeGreaterThanOrEqual(4.5);
+    });
+  }
+  it('are all different', () => {
+    expect(new Set(Object.values(TERM_COLOR)).size).toBe(Object.keys(TERM_COLOR).length);
+  });
+});
+
+function allSteps(scene = DEFAULT_SCENE): Step[] {
+  const p = planeDerivation(scene);
+  const s = sphereDerivation(scene);
+  const t = transformDerivation(scene);
+  return [
+    ...rayDerivation(scene).steps,
+    ...p.origin,
+    ...p.steps,
+    ...s.steps,
+    ...s.halfB,
+    s.minTrap,
+    ...geometricDerivation(scene).steps,
+    ...t.steps,
+    ...t.ellipsoid,
+  ];
+}
+
+describe('derivations', () => {
+  for (const preset of PRESETS) {
+    it(`every step of preset ${preset.id} renders with KaTeX in strict mode`, () => {
+      const steps = allSteps(preset.scene);
+      expect(steps.length).toBeGreaterThan(20);
+      for (const step of steps) {
+        expect(() => render(step.sym), `${step.id} sym`).not.toThrow();
+        expect(() => render(step.num), `${step.id} num`).not.toThrow();
+        expect(step.why.length).toBeGreaterThan(10);
+      }
+    });
+  }
+
+  it('shows the library numbers of the default scene in the plane and sphere steps', () => {
+    const p = planeDerivation(DEFAULT_SCENE);
+    expect(p.solved.t).toBe(7);
+    expect(p.steps.find((s) => s.id === 'isolate')?.num).toContain('= 7');
+    const s = sphereDerivation(DEFAULT_SCENE);
+    expect([s.solved.t0, s.solved.t1]).toEqual([2, 3.6]);
+    expect(s.steps.find((x) => x.id === 'choose')?.num).toContain('t_0 = 2 \\in');
+    expect(s.summary).toBe('Sphere: hit at t = 2 (entry t0), point (−1, 1, 0.5), front face.');
+  });
+
+  it('says min() of the roots is wrong when the origin is inside, and NaN when there is no root', () => {
+    const inside = PRESETS.find((p) => p.id === 'sphere-inside')!.scene;
+    const trap = sphereDerivation(inside).minTrap;
+    expect(trap.num).toContain('< t_{\\min}');
+    const miss = PRESETS.find((p) => p.id === 'sphere-miss')!.scene;
+    expect(sphereDerivation(miss).minTrap.num).toBe(
+      '\\min(\\mathrm{NaN}, \\mathrm{NaN}) = \\mathrm{NaN}',
+    );
+  });
+
+  it('shows a visibly wrong normal when M is used instead of (M⁻¹)ᵀ in the default transform', () => {
+    const t = transformDerivation(DEFAULT_SCENE);
+    expect(t.planeNormals!.angleDeg).toBeGreaterThan(20);
+    expect(
+      Math.abs(
+        t.planeNormals!.right.x * t.planeNormals!.tangent.x +
+          t.planeNormals!.right.y * t.planeNormals!.tangent.y +
+          t.planeNormals!.right.z * t.planeNormals!.tangent.z,
+      ),
+    ).toBeLessThan(1e-12);
+    expect(t.sphere.hit).toBe(true);
+    expect(t.sphereNormals!.angleDeg).toBeGreaterThan(1);
+  });
+
+  it('the geometric view gives the same discriminant as the algebra', () => {
+    const g = geometricDerivation(DEFAULT_SCENE);
+    const s = sphereDerivation(DEFAULT_SCENE).solved;
+    expect(g.tca).toBeCloseTo(2.8, 12);
+    expect(g.halfChord).toBeCloseTo((s.t1 - s.t0) / 2, 12);
+  });
+});

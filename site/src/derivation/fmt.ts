@@ -1,0 +1,59 @@
+// The one number formatter: every number that reaches TeX goes through `fmt`, so TeX is never
+// built from text a reader or a URL supplied. Output uses only digits, '.', '-', and the TeX
+// macros \times, \infty, \mathrm{NaN}, ^{…}.
+
+/** Significant digits: a count (1…17), or 'exact' for the shortest round-trip decimal. */
+export type Digits = number | 'exact';
+
+function trimMantissa(m: string): string {
+  return m.includes('.') ? m.replace(/0+$/, '').replace(/\.$/, '') : m;
+}
+
+/** x as TeX: −0 kept, ±∞ as \infty, NaN as \mathrm{NaN}, very large/small as m \times 10^{e}. */
+export function fmt(x: number, digits: Digits = 6): string {
+  if (Number.isNaN(x)) return '\\mathrm{NaN}';
+  if (x === Infinity) return '\\infty';
+  if (x === -Infinity) return '-\\infty';
+  if (x === 0) return Object.is(x, -0) ? '-0' : '0';
+  const ax = Math.abs(x);
+  const sig = digits === 'exact' ? undefined : Math.min(17, Math.max(1, Math.round(digits)));
+  const sci = ax >= 1e6 || ax < 1e-4;
+  let s = sci
+    ? sig === undefined
+      ? x.toExponential()
+      : x.toExponential(sig - 1)
+    : sig === undefined
+      ? String(x)
+      : x.toPrecision(sig);
+  // toPrecision may itself switch to exponent form (e.g. 999999.5 → "1.00000e+6").
+  const e = s.indexOf('e');
+  if (e < 0) return trimMantissa(s);
+  const mant = trimMantissa(s.slice(0, e));
+  const exp = Number(s.slice(e + 1));
+  s = exp === 0 ? mant : `${mant} \\times 10^{${exp}}`;
+  return s;
+}
+
+/** fmt(x), parenthesised when it starts with a minus sign (for substituting into a product). */
+export function fmtp(x: number, digits: Digits = 6): string {
+  const s = fmt(x, digits);
+  return s.startsWith('-') ? `(${s})` : s;
+}
+
+/** A vector as a TeX tuple. */
+export function fmtVec(
+  v: { readonly x: number; readonly y: number; readonly z: number },
+  digits: Digits = 6,
+): string {
+  return `(${fmt(v.x, digits)},\\, ${fmt(v.y, digits)},\\, ${fmt(v.z, digits)})`;
+}
+
+/** The same number as plain text (for aria-live summaries and labels), not TeX. */
+export function plain(x: number, digits: Digits = 6): string {
+  return fmt(x, digits)
+    .replace(' \\times 10^{', '×10^')
+    .replace('}', '')
+    .replace('\\infty', '∞')
+    .replace('\\mathrm{NaN}', 'NaN')
+    .replace(/^-/, '−');
+}

@@ -1,0 +1,195 @@
+import { at, planeSteps, type PlaneSteps, type ReasonName } from 'rayhit';
+import type { Scene } from '../state/scene';
+import { col, sym } from './colors';
+import { fmt, fmtp, fmtVec, plain } from './fmt';
+import type { Step } from './types';
+
+export interface PlaneDerivation {
+  readonly steps: readonly Step[];
+  readonly origin: readonly Step[];
+  readonly solved: PlaneSteps;
+  readonly originSolved: PlaneSteps;
+  readonly caseName: ReasonName;
+  readonly summary: string;
+}
+
+const O = sym('O');
+const D = sym('D');
+const N = sym('n');
+const P0 = sym('P0');
+const T = sym('t');
+
+/** Why the current case is what it is, in one sentence. */
+export function planeCaseWhy(s: PlaneSteps): string {
+  switch (s.case) {
+    case 'hit':
+      return 't lies in [tMin, tMax]: the ray hits the plane.';
+    case 'parallel':
+      return s.denom === 0
+        ? 'D·n = 0 and the origin is off the plane: the ray never reaches it (an unchecked division gives ±∞, which would pass t ≥ tMin as a false hit).'
+        : 'D·n is so small that the quotient is not a finite number: the ray is parallel to within rounding, and no finite t exists.';
+    case 'in-plane':
+      return 'D·n = 0 and n·(P₀ − O) = 0: the whole ray lies in the plane, every t solves the equation (0/0 = NaN if unchecked), so there is no single hit.';
+    case 'behind':
+      return 't < tMin: the plane is behind the ray’s start.';
+    case 'beyond':
+      return 't > tMax: the plane is past the end of the range.';
+    case 'invalid-input':
+      return 'The input is invalid (a zero direction or normal, or tMin > tMax): the library refuses it.';
+    default:
+      return '';
+  }
+}
+
+function rangeTex(tMin: number, tMax: number): string {
+  return `[${fmt(tMin)},\\ ${fmt(tMax)}]`;
+}
+
+function decideTex(s: PlaneSteps, tMin: number, tMax: number): string {
+  switch (s.case) {
+    case 'hit':
+      return `${T} = ${fmt(s.t)} \\in ${rangeTex(tMin, tMax)} \\Rightarrow \\text{hit}`;
+    case 'parallel':
+      return s.denom === 0
+        ? `${D}\\cdot${N} = 0,\\ (${P0} - ${O})\\cdot${N} = ${fmt(s.numer)} \\ne 0 \\Rightarrow \\text{parallel}`
+        : `${T} = ${fmt(s.tRaw)} \\text{ is not finite} \\Rightarrow \\text{parallel}`;
+    case 'in-plane':
+      return `${D}\\cdot${N} = 0,\\ (${P0} - ${O})\\cdot${N} = 0 \\Rightarrow \\text{in-plane}`;
+    case 'behind':
+      return `${T} = ${fmt(s.tRaw)} < t_{\\min} = ${fmt(tMin)} \\Rightarrow \\text{behind}`;
+    case 'beyond':
+      return `${T} = ${fmt(s.tRaw)} > t_{\\max} = ${fmt(tMax)} \\Rightarrow \\text{beyond}`;
+    default:
+      return `\\text{invalid input}`;
+  }
+}
+
+function dotTex(
+  a: { x: number; y: number; z: number },
+  b: { x: number; y: number; z: number },
+): string {
+  return `${fmtp(a.x)}\\cdot${fmtp(b.x)} + ${fmtp(a.y)}\\cdot${fmtp(b.y)} + ${fmtp(a.z)}\\cdot${fmtp(b.z)}`;
+}
+
+export function planeDerivation(scene: Scene): PlaneDerivation {
+  const { ray, range, plane } = scene;
+  const { origin: o, direction: d } = ray;
+  const { point: p, normal: n } = plane;
+  const s = planeSteps(ray, plane, range);
+  const originPlane = { point: { x: 0, y: 0, z: 0 }, normal: { x: 0, y: 1, z: 0 } };
+  const s0 = planeSteps(ray, originPlane, range);
+  const { tMin, tMax } = range;
+
+  const origin: Step[] = [
+    {
+      id: 'origin-eq',
+      title: 'A plane through the origin',
+      sym: `\\mathbf{P}\\cdot${N} = 0,\\quad ${N} = (0,\\, 1,\\, 0) \\;\\Leftrightarrow\\; P_y = 0`,
+      num: `\\mathbf{P}\\cdot(0,\\, 1,\\, 0) = P_y = 0`,
+      why: 'P·n = 0 says "P is perpendicular to n", which describes the plane only when it passes through the origin (P₀ = 0).',
+      terms: ['n'],
+    },
+    {
+      id: 'origin-sub',
+      title: 'Substitute the ray',
+      sym: `(${O} + ${T}${D})\\cdot${N} = O_y + ${T}\\,D_y = 0`,
+      num: `${fmt(o.y)} + ${T}\\cdot${fmtp(d.y)} = 0`,
+      why: 'The hit is a point of the ray that also satisfies the plane equation.',
+      terms: ['O', 'D', 't', 'n'],
+    },
+    {
+      id: 'origin-solve',
+      title: 'Solve the linear equation',
+      sym: `${T} = \\dfrac{-O_y}{D_y}`,
+      num: `${T} = \\dfrac{${fmt(s0.numer)}}{${fmt(s0.denom)}} = ${fmt(s0.tRaw)}`,
+      why:
+        s0.denom === 0
+          ? 'D_y = 0: the ray runs parallel to this plane; the division gives ±∞ or NaN at run time, not an error.'
+          : 'One equation, one unknown, degree one: a single division.',
+      terms: ['O', 'D', 't'],
+      decides: true,
+    },
+  ];
+
+  const denomZero = s.valid && s.denom === 0;
+  const steps: Step[] = [
+    {
+      id: 'eq',
+      title: 'Any plane',
+      sym: `(\\mathbf{P} - ${P0})\\cdot${N} = 0`,
+      num: `(\\mathbf{P} - ${fmtVec(p)})\\cdot${fmtVec(n)} = 0`,
+      why: 'P is on the plane when the vector from P₀ to P is perpendicular to n; P·n alone is zero only for a plane through the origin.',
+      terms: ['P0', 'n'],
+    },
+    {
+      id: 'substitute',
+      title: 'Substitute the ray',
+      sym: `(${O} + ${T}\\,${D} - ${P0})\\cdot${N} = 0`,
+      num: `(${fmtVec(o)} + ${T}\\,${fmtVec(d)} - ${fmtVec(p)})\\cdot${fmtVec(n)} = 0`,
+      why: 'Every point of the ray is O + tD; we want the t whose point lies on the plane.',
+      terms: ['O', 'D', 't', 'P0', 'n'],
+    },
+    {
+      id: 'distribute',
+      title: 'Distribute the dot product, take t out',
+      sym: `(${O} - ${P0})\\cdot${N} + ${T}\\,(${D}\\cdot${N}) = 0`,
+      num: `${fmtp(-s.numer)} + ${T}\\cdot${fmtp(s.denom)} = 0`,
+      why: 'The dot product distributes over sums, and a scalar factor comes out: (tD)·n = t(D·n). What is left is linear in t.',
+      terms: ['O', 'P0', 'n', 't', 'D'],
+    },
+    {
+      id: 'dots',
+      title: 'Two numbers decide everything',
+      sym: `${D}\\cdot${N} = D_x n_x + D_y n_y + D_z n_z,\\qquad (${P0} - ${O})\\cdot${N}`,
+      num: `${D}\\cdot${N} = ${dotTex(d, n)} = ${col('D', fmt(s.denom))},\\qquad (${P0} - ${O})\\cdot${N} = ${fmt(s.numer)}`,
+      why: 'D·n is how fast the ray approaches the plane; n·(P₀ − O) is how far the origin is from it (in units of |n|).',
+      terms: ['D', 'n', 'P0', 'O'],
+    },
+    {
+      id: 'isolate',
+      title: 'Isolate t: one division, no quadratic',
+      sym: `${T} = \\dfrac{(${P0} - ${O})\\cdot${N}}{${D}\\cdot${N}}`,
+      num: `${T} = \\dfrac{${fmt(s.numer)}}{${fmt(s.denom)}} = ${fmt(s.tRaw)}`,
+      why: denomZero
+        ? 'Division by zero is not a compile error: IEEE 754 gives ±∞ (or NaN for 0/0) at run time, and ∞ ≥ tMin would count as a hit if unchecked — so test D·n = 0 first.'
+        : 'The equation is linear in t, so it has exactly one solution when D·n ≠ 0.',
+      terms: ['t', 'P0', 'O', 'n', 'D'],
+    },
+    {
+      id: 'decide',
+      title: 'Decide the case',
+      sym: `${D}\\cdot${N} = 0 \\Rightarrow \\text{parallel or in-plane};\\ \\text{else hit} \\iff t_{\\min} \\le ${T} \\le t_{\\max}`,
+      num: decideTex(s, tMin, tMax),
+      why: planeCaseWhy(s),
+      terms: ['D', 'n', 't'],
+      decides: true,
+    },
+  ];
+  if (s.result.hit) {
+    const r = s.result;
+    steps.push({
+      id: 'side',
+      title: 'Which side was hit',
+      sym: `\\text{frontFace} \\iff ${D}\\cdot\\hat{${N}} < 0`,
+      num: `${D}\\cdot\\hat{${N}} = ${dotTex(d, r.normal)} ${r.frontFace ? '<' : '\\ge'} 0 \\Rightarrow \\text{${r.frontFace ? 'front' : 'back'} face}`,
+      why: r.frontFace
+        ? 'The ray travels against the normal: it arrives on the side n points to.'
+        : 'The ray travels along the normal: it arrives from the back; flip n for shading.',
+      terms: ['D', 'n'],
+    });
+  }
+  return { steps, origin, solved: s, originSolved: s0, caseName: s.case, summary: planeSummary(s) };
+}
+
+export function planeSummary(s: PlaneSteps): string {
+  if (s.result.hit) {
+    const p = s.result.point;
+    return `Plane: hit at t = ${plain(s.t)}, point (${plain(p.x)}, ${plain(p.y)}, ${plain(p.z)}), ${s.result.frontFace ? 'front' : 'back'} face.`;
+  }
+  return `Plane: miss, reason ${s.case}.`;
+}
+
+/** The point at the raw t (for drawing a behind/beyond marker); null when not finite. */
+export function rawPoint(scene: Scene, t: number): { x: number; y: number; z: number } | null {
+  return Number.isFinite(t) ? at(scene.ray.origin, scene.ray.direction, t) : null;
+}

@@ -1,0 +1,193 @@
+import { dot, sphereSteps, type ReasonName, type SphereSteps } from 'rayhit';
+import type { Scene } from '../state/scene';
+import { col, sym } from './colors';
+import { fmt, fmtp, fmtVec, plain } from './fmt';
+import type { Step } from './types';
+
+export interface SphereDerivation {
+  readonly steps: readonly Step[];
+  /** The half-b form and the a = 1 simplification. */
+  readonly halfB: readonly Step[];
+  /** Why min() of the roots is wrong, with the current numbers. */
+  readonly minTrap: Step;
+  readonly solved: SphereSteps;
+  readonly caseName: ReasonName;
+  readonly summary: string;
+}
+
+const O = sym('O');
+const D = sym('D');
+const C = sym('C');
+const T = sym('t');
+const R = sym('r');
+const A = sym('a');
+const B = sym('b');
+const Cc = sym('c');
+const DEL = sym('Delta');
+const L = sym('L');
+
+export function sphereCaseWhy(s: SphereSteps): string {
+  switch (s.why) {
+    case 'nearer-root':
+      return 'Both roots exist and t0 is in range: the nearer root is where the ray enters.';
+    case 'tangent':
+      return 'Δ = 0: one double root; the ray touches the sphere at a single point.';
+    case 'far-root':
+      return s.c < 0
+        ? 'The origin is inside (c < 0): t0 < tMin ≤ t1, so the hit is the exit t1.'
+        : 't0 is before tMin, t1 is in range: the hit is t1, the far side.';
+    case 'both-behind':
+      return 'Both roots are before tMin: the sphere is behind the ray.';
+    case 'beyond':
+      return 'The roots exist but none is in [tMin, tMax], and some is ≥ tMin: the sphere is past tMax.';
+    case 'no-real-roots':
+      return 'Δ < 0: no real t solves the equation; the line passes the sphere by.';
+    default:
+      return 'The input is invalid (a zero direction, r ≤ 0, or tMin > tMax): the library refuses it.';
+  }
+}
+
+function caseTex(s: SphereSteps, tMin: number, tMax: number): string {
+  const rng = `[${fmt(tMin)},\\ ${fmt(tMax)}]`;
+  switch (s.why) {
+    case 'nearer-root':
+    case 'tangent':
+      return `t_0 = ${fmt(s.t0)} \\in ${rng} \\Rightarrow ${T} = t_0`;
+    case 'far-root':
+      return `t_0 = ${fmt(s.t0)} < ${fmt(tMin)} \\le t_1 = ${fmt(s.t1)} \\le ${fmt(tMax)} \\Rightarrow ${T} = t_1`;
+    case 'both-behind':
+      return `t_0 \\le t_1 = ${fmt(s.t1)} < t_{\\min} = ${fmt(tMin)} \\Rightarrow \\text{behind}`;
+    case 'beyond':
+      return `t_0 = ${fmt(s.t0)},\\ t_1 = ${fmt(s.t1)} \\notin ${rng} \\Rightarrow \\text{beyond}`;
+    case 'no-real-roots':
+      return `${DEL} = ${fmt(s.discRtg)} < 0 \\Rightarrow \\text{no real roots}`;
+    default:
+      return `\\text{invalid input}`;
+  }
+}
+
+export function sphereDerivation(scene: Scene): SphereDerivation {
+  const { ray, range, sphere } = scene;
+  const { origin: o, direction: d } = ray;
+  const s = sphereSteps(ray, sphere, range);
+  const { tMin, tMax } = range;
+  const r = sphere.radius;
+  const dt = s.discTextbook;
+  const discSign = dt > 0 ? '> 0' : dt === 0 ? '= 0' : dt < 0 ? '< 0' : '';
+  const steps: Step[] = [
+    {
+      id: 'eq',
+      title: 'The sphere',
+      sym: `|\\mathbf{P} - ${C}|^2 = ${R}^2`,
+      num: `|\\mathbf{P} - ${fmtVec(sphere.center)}|^2 = ${fmtp(r)}^2`,
+      why: 'A point is on the sphere when its distance from the centre is r; squaring avoids a square root.',
+      terms: ['C', 'r'],
+    },
+    {
+      id: 'substitute',
+      title: 'Substitute the ray, with L = O − C',
+      sym: `|${O} + ${T}${D} - ${C}|^2 = |${L} + ${T}${D}|^2 = ${R}^2,\\quad ${L} = ${O} - ${C}`,
+      num: `${L} = ${fmtVec(o)} - ${fmtVec(sphere.center)} = ${fmtVec(s.L)}`,
+      why: 'The hit is the t whose point of the ray is on the sphere; with C at the origin, L is just O.',
+      terms: ['O', 'D', 't', 'C', 'L', 'r'],
+    },
+    {
+      id: 'distribute',
+      title: 'Expand the square (distribute the dot product)',
+      sym: `(${L} + ${T}${D})\\cdot(${L} + ${T}${D}) = ${T}^2\\,(${D}\\cdot${D}) + 2${T}\\,(${D}\\cdot${L}) + ${L}\\cdot${L}`,
+      num: `${T}^2\\cdot${fmtp(s.a)} + 2${T}\\cdot${fmtp(s.halfB)} + ${fmt(dot(s.L, s.L))}`,
+      why: 'Like (x + y)² = x² + 2xy + y²: the dot product distributes and is symmetric, and the scalar t comes out of each term.',
+      terms: ['L', 't', 'D'],
+    },
+    {
+      id: 'collect',
+      title: 'Collect into a quadratic in t',
+      sym: `${A}${T}^2 + ${B}${T} + ${Cc} = 0,\\quad ${A} = ${D}\\cdot${D},\\ ${B} = 2\\,${D}\\cdot${L},\\ ${Cc} = ${L}\\cdot${L} - ${R}^2`,
+      num: `${col('a', fmt(s.a))}\\,${T}^2 + ${col('b', fmtp(s.b))}\\,${T} + ${col('c', fmtp(s.c))} = 0`,
+      why: 'Move r² to the left: a second-degree equation in t, so up to two solutions — where the line enters and leaves.',
+      terms: ['a', 'b', 'c', 't'],
+    },
+    {
+      id: 'formula',
+      title: 'The quadratic formula',
+      sym: `${T} = \\dfrac{-${B} \\pm \\sqrt{${DEL}}}{2${A}},\\quad ${DEL} = ${B}^2 - 4${A}${Cc}`,
+      num: `${DEL} = ${fmtp(s.b)}^2 - 4\\cdot${fmtp(s.a)}\\cdot${fmtp(s.c)} = ${col('Delta', fmt(dt))} ${discSign}`,
+      why:
+        s.disc < 0
+          ? 'Δ < 0: the square root is not real, so the line misses the sphere (and √ of it is NaN in code).'
+          : s.disc === 0
+            ? 'Δ = 0: the two roots coincide, the ray is tangent.'
+            : 'Δ > 0: two real roots, the entry and the exit.',
+      terms: ['t', 'b', 'a', 'c', 'Delta'],
+      decides: s.case === 'no-real-roots',
+    },
+    {
+      id: 'roots',
+      title: 'The two roots, ordered',
+      sym: `t_0 \\le t_1:\\quad q = -\\bigl(b' + \\operatorname{sign}(b')\\sqrt{\\Delta'}\\bigr),\\ t_0, t_1 = \\tfrac{q}{${A}}, \\tfrac{${Cc}}{q}`,
+      num:
+        s.disc >= 0
+          ? `t_0 = ${fmt(s.t0)},\\quad t_1 = ${fmt(s.t1)}`
+          : `\\text{no real roots: } t_0, t_1 = ${fmt(s.t0)}`,
+      why: 'The same roots, computed so that no subtraction cancels: −b′ and √Δ′ are added with the same sign, and the other root comes from t0·t1 = c/a.',
+      terms: ['a', 'c'],
+    },
+    {
+      id: 'choose',
+      title: 'Pick the smallest root in [tMin, tMax]',
+      sym: `${T} = \\min\\{\\, t_i : t_{\\min} \\le t_i \\le t_{\\max} \\,\\}`,
+      num: caseTex(s, tMin, tMax),
+      why: sphereCaseWhy(s),
+      terms: ['t'],
+      decides: s.case !== 'no-real-roots',
+    },
+  ];
+  const halfB: Step[] = [
+    {
+      id: 'half-b',
+      title: 'The half-b form',
+      sym: `${B} = 2b',\\ b' = ${D}\\cdot${L}:\\quad ${T} = \\dfrac{-b' \\pm \\sqrt{\\Delta'}}{${A}},\\quad \\Delta' = b'^2 - ${A}${Cc} = \\tfrac{${DEL}}{4}`,
+      num: `b' = ${fmt(s.halfB)},\\quad \\Delta' = ${fmt(s.disc)}`,
+      why: 'The 2s and the 4 cancel out of the formula: fewer operations, and the same roots.',
+      terms: ['b', 'D', 'L', 'a', 'c', 'Delta'],
+    },
+    {
+      id: 'unit',
+      title: 'a = 1 for a unit direction',
+      sym: `|${D}| = 1 \\Rightarrow ${A} = 1:\\quad ${T} = -b' \\pm \\sqrt{b'^2 - ${Cc}}`,
+      num: `${A} = ${D}\\cdot${D} = ${fmt(s.a)}${s.a === 1 ? '' : ' \\ne 1'}`,
+      why:
+        s.a === 1
+          ? 'Your D is a unit vector, so the division by a disappears.'
+          : 'Your D is not a unit vector, so a ≠ 1 and the division stays (normalise D to drop it).',
+      terms: ['D', 'a', 'c'],
+    },
+  ];
+  const minTrap: Step = {
+    id: 'min-trap',
+    title: 'Why min(t0, t1) is wrong',
+    sym: `\\min(t_0, t_1) = t_0`,
+    num:
+      s.disc < 0 || !s.valid
+        ? `\\min(\\mathrm{NaN}, \\mathrm{NaN}) = \\mathrm{NaN}`
+        : `\\min(${fmt(s.t0)}, ${fmt(s.t1)}) = ${fmt(s.t0)}${s.t0 < tMin ? ` < t_{\\min}` : ''}`,
+    why:
+      s.disc < 0 || !s.valid
+        ? 'With no root, √Δ is NaN and min() returns NaN: a NaN t compares false with everything, so the miss is only caught if you test for it.'
+        : s.t0 < tMin
+          ? 'Here t0 is before tMin: min() returns a point behind the ray (with the origin inside, the hit is t1).'
+          : 'Here min() happens to be right, because t0 is in range; move O inside the sphere to see it fail.',
+    terms: ['t'],
+    decides: s.t0 < tMin || s.disc < 0,
+  };
+  return { steps, halfB, minTrap, solved: s, caseName: s.case, summary: sphereSummary(s) };
+}
+
+export function sphereSummary(s: SphereSteps): string {
+  if (s.result.hit) {
+    const p = s.result.point;
+    const which = s.chosen === 't1' ? 'exit t1' : 'entry t0';
+    return `Sphere: hit at t = ${plain(s.result.t)} (${which}), point (${plain(p.x)}, ${plain(p.y)}, ${plain(p.z)}), ${s.result.frontFace ? 'front' : 'back'} face.`;
+  }
+  return `Sphere: miss, reason ${s.case}.`;
+}

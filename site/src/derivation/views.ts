@@ -1,0 +1,115 @@
+// ViewModels for the 3D views, built only from the library's results (views draw, never solve).
+import { at, mat4TransformPoint, type Intersection } from 'rayhit';
+import type { Marker, V3, ViewModel } from '../views/types';
+import type { Scene } from '../state/scene';
+import type { GeometricDerivation } from './geometric';
+import type { PlaneDerivation } from './plane';
+import type { SphereDerivation } from './sphere';
+import type { TransformDerivation } from './transform';
+import { UNIT_SPHERE } from './transform';
+
+function base(scene: Scene, kind: ViewModel['kind']) {
+  return {
+    kind,
+    origin: scene.ray.origin,
+    direction: scene.ray.direction,
+    tMin: scene.range.tMin,
+    tMax: scene.range.tMax,
+  };
+}
+
+function hitMarker(r: Intersection, label: string): Marker[] {
+  return r.hit ? [{ t: r.t, point: r.point, label, kind: 'hit', normal: r.normal }] : [];
+}
+
+export function rayView(scene: Scene, probe: V3): ViewModel {
+  return {
+    ...base(scene, 'ray'),
+    markers: [{ t: scene.tProbe, point: probe, label: `t = ${scene.tProbe}`, kind: 'probe' }],
+    caseName: scene.tProbe < 0 ? 'behind the origin' : 'on the ray',
+  };
+}
+
+export function planeView(scene: Scene, d: PlaneDerivation): ViewModel {
+  const s = d.solved;
+  const markers: Marker[] = hitMarker(s.result, 'hit');
+  if (!s.result.hit && (s.case === 'behind' || s.case === 'beyond') && Number.isFinite(s.tRaw)) {
+    markers.push({
+      t: s.tRaw,
+      point: at(scene.ray.origin, scene.ray.direction, s.tRaw),
+      label: s.case,
+      kind: 'miss',
+    });
+  }
+  return { ...base(scene, 'plane'), plane: scene.plane, markers, caseName: s.case };
+}
+
+export function sphereView(scene: Scene, d: SphereDerivation): ViewModel {
+  const s = d.solved;
+  const markers: Marker[] = [];
+  if (s.valid && s.disc >= 0) {
+    const roots: ['t0' | 't1', number, string][] = [
+      ['t0', s.t0, s.t0 === s.t1 ? 'tangent' : 'entry'],
+      ['t1', s.t1, 'exit'],
+    ];
+    for (const [name, t, label] of roots) {
+      if (name === 't1' && s.t0 === s.t1) continue;
+      const chosen = s.chosen === name && s.result.hit;
+      markers.push({
+        t,
+        point:
+          chosen && s.result.hit ? s.result.point : at(scene.ray.origin, scene.ray.direction, t),
+        label: chosen ? `hit (${label})` : label,
+        kind: chosen ? 'hit' : 'root',
+        ...(chosen && s.result.hit ? { normal: s.result.normal } : {}),
+      });
+    }
+  }
+  return { ...base(scene, 'sphere'), sphere: scene.sphere, markers, caseName: s.case };
+}
+
+export function geometricView(
+  scene: Scene,
+  g: GeometricDerivation,
+  d: SphereDerivation,
+): ViewModel {
+  return {
+    ...sphereView(scene, d),
+    kind: 'geometric',
+    geometric: { tca: g.tca, closest: g.closest, halfChord: g.halfChord },
+  };
+}
+
+/** Section 3: the moved plane (in world space) and the ellipsoid (unit sphere + matrix). */
+export function transformView(scene: Scene, t: TransformDerivation): ViewModel {
+  const markers: Marker[] = [];
+  const pairs = [
+    [t.plane, t.planeNormals, 'plane hit'],
+    [t.sphere, t.sphereNormals, 'ellipsoid hit'],
+  ] as const;
+  for (const [r, normals, label] of pairs) {
+    if (!r.hit) continue;
+    markers.push({ t: r.t, point: r.point, label, kind: 'hit', normal: r.normal });
+    if (normals && normals.angleDeg > 0.01) {
+      markers.push({
+        t: r.t,
+        point: r.point,
+        label: 'M·n (wrong)',
+        kind: 'miss',
+        normal: normals.wrong,
+      });
+    }
+  }
+  const worldPlane =
+    t.planeNormals !== null
+      ? { point: mat4TransformPoint(t.matrix, scene.plane.point), normal: t.planeNormals.right }
+      : undefined;
+  return {
+    ...base(scene, 'transform'),
+    ...(worldPlane ? { plane: worldPlane } : {}),
+    sphere: UNIT_SPHERE,
+    matrix: t.matrix,
+    markers,
+    caseName: t.plane.hit ? 'hit' : t.plane.reason,
+  };
+}
