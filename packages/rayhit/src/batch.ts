@@ -1,6 +1,6 @@
-import { f64 } from './numeric.js';
-import { newPlaneSolution, solvePlane } from './plane.js';
-import { newSphereSolution, solveSphere } from './sphere.js';
+import { solvePlane } from './kernel/plane.js';
+import { newPlaneSolution, newSphereSolution } from './kernel/solution.js';
+import { solveSphere } from './kernel/sphere.js';
 import { REASON_CODE, type Plane, type Range, type Sphere } from './types.js';
 
 /** Many rays as a structure of arrays (all six the same length, Float64Array or Float32Array). */
@@ -64,7 +64,6 @@ export function intersectSphereBatch(
   let hits = 0;
   for (let i = start; i < end; i++) {
     solveSphere(
-      f64,
       ox[i] as number,
       oy[i] as number,
       oz[i] as number,
@@ -109,7 +108,6 @@ export function intersectPlaneBatch(
   let hits = 0;
   for (let i = start; i < end; i++) {
     solvePlane(
-      f64,
       ox[i] as number,
       oy[i] as number,
       oz[i] as number,

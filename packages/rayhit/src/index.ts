@@ -59,6 +59,13 @@ export {
 } from './batch.js';
 
 // The kernels themselves, for callers who want the allocation-free form (ports, benchmarks).
-export { f32, f64, type Round } from './numeric.js';
-export { newPlaneSolution, solvePlane, type PlaneSolution } from './plane.js';
-export { newSphereSolution, solveSphere, type SphereSolution } from './sphere.js';
+export { solvePlane } from './kernel/plane.js';
+export { solvePlaneF32 } from './kernel/plane.f32.js';
+export { solveSphere } from './kernel/sphere.js';
+export { solveSphereF32 } from './kernel/sphere.f32.js';
+export {
+  newPlaneSolution,
+  newSphereSolution,
+  type PlaneSolution,
+  type SphereSolution,
+} from './kernel/solution.js';

@@ -1,6 +1,6 @@
-import { f64 } from './numeric.js';
-import { newPlaneSolution, planeIntersection, solveRayPlane } from './plane.js';
-import { newSphereSolution, solveRaySphereRounded, sphereIntersection } from './sphere.js';
+import { newPlaneSolution, newSphereSolution } from './kernel/solution.js';
+import { planeIntersection, solveRayPlane } from './plane.js';
+import { solveRaySphere, sphereIntersection } from './sphere.js';
 import {
   REASONS,
   type Intersection,
@@ -32,7 +32,7 @@ export interface PlaneSteps {
 
 export function planeSteps(ray: Ray, plane: Plane, range?: Range): PlaneSteps {
   const s = newPlaneSolution();
-  solveRayPlane(f64, ray, plane, range, s);
+  solveRayPlane('f64', ray, plane, range, s);
   const valid = s.code !== REASONS.indexOf('invalid-input');
   // Undo the kernel's exact power-of-two scaling of n for display.
   const denom = valid ? s.denom / s.sN : NaN;
@@ -89,7 +89,7 @@ export interface SphereSteps {
 
 export function sphereSteps(ray: Ray, sphere: Sphere, range?: Range): SphereSteps {
   const s = newSphereSolution();
-  solveRaySphereRounded(f64, ray, sphere, range, s);
+  solveRaySphere('f64', ray, sphere, range, s);
   const reason: ReasonName = REASONS[s.code] ?? 'invalid-input';
   const valid = reason !== 'invalid-input';
   // Undo the kernel's exact power-of-two scaling for display (may overflow: shown as ∞).

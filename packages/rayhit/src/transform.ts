@@ -1,7 +1,7 @@
-import { f64 } from './numeric.js';
 import { miss } from './miss.js';
-import { newPlaneSolution, solvePlane } from './plane.js';
-import { newSphereSolution, solveSphere } from './sphere.js';
+import { solvePlane } from './kernel/plane.js';
+import { newPlaneSolution, newSphereSolution } from './kernel/solution.js';
+import { solveSphere } from './kernel/sphere.js';
 import {
   REASON_CODE,
   type Intersection,
@@ -193,7 +193,6 @@ export function intersectRayTransformedSphere(
   const d = local.direction;
   const c = sphere?.center;
   solveSphere(
-    f64,
     o.x,
     o.y,
     o.z,
@@ -228,7 +227,6 @@ export function intersectRayTransformedPlane(
   const p = plane?.point;
   const n = plane?.normal;
   solvePlane(
-    f64,
     o.x,
     o.y,
     o.z,

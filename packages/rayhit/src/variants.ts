@@ -1,5 +1,6 @@
 import { rounding, type Precision, type Round } from './numeric.js';
-import { newSphereSolution, solveRaySphereRounded } from './sphere.js';
+import { newSphereSolution } from './kernel/solution.js';
+import { solveRaySphere } from './sphere.js';
 import {
   REASON_CODE,
   REASONS,
@@ -137,7 +138,7 @@ function stable(fr: Round, p: Precision, ray: Ray, sphere: Sphere, range?: Range
 
 function rtg(fr: Round, p: Precision, ray: Ray, sphere: Sphere, range?: Range): VariantResult {
   const s = newSphereSolution();
-  solveRaySphereRounded(fr, ray, sphere, range, s);
+  solveRaySphere(p, ray, sphere, range, s);
   const reason = REASONS[s.code] ?? 'invalid-input';
   // The kernel's Δ' is in scaled units; report it in the caller's.
   const disc = s.disc / (s.sD * s.sD * s.sL * s.sL);

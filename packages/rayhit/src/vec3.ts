@@ -54,3 +54,8 @@ export function isFiniteVec3(a: Vec3): boolean {
 export function isZeroVec3(a: Vec3): boolean {
   return a.x === 0 && a.y === 0 && a.z === 0;
 }
+
+/** Each component rounded to float32. */
+export function fround3(a: Vec3): Vec3 {
+  return { x: Math.fround(a.x), y: Math.fround(a.y), z: Math.fround(a.z) };
+}

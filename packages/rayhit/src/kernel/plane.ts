@@ -1,0 +1,166 @@
+// The ray–plane kernel: t = n·(P₀ − O) / (n·D). Every plane entry point calls solvePlane; the
+// float32 twin plane.f32.ts is generated from this file (scripts/gen-f32.ts).
+//
+// D·n = 0 is tested exactly: an epsilon would depend on the scene's scale. A t that is not
+// finite (so nearly parallel that the division overflows) is a miss, never a hit at infinity.
+
+import { HI2, LO2, POW2_LIMIT } from './limits.f64.js';
+import type { PlaneSolution } from './solution.js';
+
+const HIT = 0;
+const PARALLEL = 1;
+const IN_PLANE = 2;
+const BEHIND = 4;
+const BEYOND = 5;
+const INVALID = 6;
+
+/** Solves R(t) = O + tD against (X − P₀)·n = 0 over [tMin, tMax]; writes into `out`. */
+export function solvePlane(
+  ox: number,
+  oy: number,
+  oz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  px: number,
+  py: number,
+  pz: number,
+  nx: number,
+  ny: number,
+  nz: number,
+  tMin: number,
+  tMax: number,
+  out: PlaneSolution,
+): void {
+  const nn = nx * nx + ny * ny + nz * nz;
+  const dd = dx * dx + dy * dy + dz * dz;
+  const wx = px - ox;
+  const wy = py - oy;
+  const wz = pz - oz;
+  const ww = wx * wx + wy * wy + wz * wz;
+  // The common case in one test; NaN, ±Infinity, zero vectors and extreme magnitudes fail it.
+  if (nn <= HI2 && nn >= LO2 && dd <= HI2 && dd >= LO2 && ww <= HI2 && tMin <= tMax) {
+    planeT(wx, wy, wz, dx, dy, dz, nx, ny, nz, nn, tMin, tMax, 1, out);
+  } else {
+    solvePlaneCareful(ox, oy, oz, dx, dy, dz, px, py, pz, nx, ny, nz, tMin, tMax, out);
+  }
+}
+
+function solvePlaneCareful(
+  ox: number,
+  oy: number,
+  oz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  px: number,
+  py: number,
+  pz: number,
+  nx: number,
+  ny: number,
+  nz: number,
+  tMin: number,
+  tMax: number,
+  out: PlaneSolution,
+): void {
+  const wx = px - ox;
+  const wy = py - oy;
+  const wz = pz - oz;
+  const finite =
+    Number.isFinite(ox) &&
+    Number.isFinite(oy) &&
+    Number.isFinite(oz) &&
+    Number.isFinite(dx) &&
+    Number.isFinite(dy) &&
+    Number.isFinite(dz) &&
+    Number.isFinite(nx) &&
+    Number.isFinite(ny) &&
+    Number.isFinite(nz) &&
+    Number.isFinite(wx) && // P₀ − O itself may overflow
+    Number.isFinite(wy) &&
+    Number.isFinite(wz);
+  if (
+    !finite ||
+    (dx === 0 && dy === 0 && dz === 0) ||
+    (nx === 0 && ny === 0 && nz === 0) ||
+    !(tMin <= tMax)
+  ) {
+    out.code = INVALID;
+    out.t = out.nx = out.ny = out.nz = out.denom = out.numer = NaN;
+    out.sN = 1;
+    return;
+  }
+  // t = n·W / n·D is unchanged when n is scaled, and also when D and W are scaled by the same
+  // factor; powers of two keep every product in range without rounding anything.
+  const sN = pow2Inverse(Math.max(Math.abs(nx), Math.abs(ny), Math.abs(nz)));
+  const sW = pow2Inverse(
+    Math.max(Math.abs(dx), Math.abs(dy), Math.abs(dz), Math.abs(wx), Math.abs(wy), Math.abs(wz)),
+  );
+  const mx = nx * sN;
+  const my = ny * sN;
+  const mz = nz * sN;
+  planeT(
+    wx * sW,
+    wy * sW,
+    wz * sW,
+    dx * sW,
+    dy * sW,
+    dz * sW,
+    mx,
+    my,
+    mz,
+    mx * mx + my * my + mz * mz,
+    tMin,
+    tMax,
+    sN * sW,
+    out,
+  );
+}
+
+/** A power of two s with m·s near 1 (clamped so that s is a finite normal number). */
+function pow2Inverse(m: number): number {
+  return 2 ** Math.max(-POW2_LIMIT, Math.min(POW2_LIMIT, -Math.floor(Math.log2(m))));
+}
+
+function planeT(
+  wx: number,
+  wy: number,
+  wz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  nx: number,
+  ny: number,
+  nz: number,
+  nn: number,
+  tMin: number,
+  tMax: number,
+  sN: number,
+  out: PlaneSolution,
+): void {
+  const denom = nx * dx + ny * dy + nz * dz;
+  const numer = nx * wx + ny * wy + nz * wz;
+  const len = Math.sqrt(nn);
+  out.denom = denom;
+  out.numer = numer;
+  out.sN = sN;
+  out.nx = nx / len;
+  out.ny = ny / len;
+  out.nz = nz / len;
+  out.t = NaN;
+  if (denom === 0) {
+    out.code = numer === 0 ? IN_PLANE : PARALLEL;
+    return;
+  }
+  const t = numer / denom;
+  if (t - t !== 0) {
+    out.code = PARALLEL; // t overflowed: parallel as far as this precision can tell
+  } else if (t < tMin) {
+    out.code = BEHIND;
+  } else if (t > tMax) {
+    out.code = BEYOND;
+  } else {
+    out.t = t;
+    out.code = HIT;
+  }
+}

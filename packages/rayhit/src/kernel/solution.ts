@@ -1,0 +1,56 @@
+// What a kernel found, in a plain object the caller owns: one per call or per batch, never a
+// module-level scratch object. Intermediate values are in the kernel's scaled units: the
+// kernel multiplies some inputs by exact powers of two (sD, sL, sN) to stay in range.
+
+import { REASON_CODE } from '../types.js';
+
+export interface SphereSolution {
+  code: number; // REASON_CODE
+  t: number; // the hit's t (NaN on a miss)
+  nx: number; // unit outward normal at the hit (NaN on a miss)
+  ny: number;
+  nz: number;
+  a: number; // D·D
+  halfB: number; // b' = D·L
+  c: number; // L·L − r²
+  disc: number; // Δ' = a·(r² − |L − (b'/a)·D|²) = b'² − a·c
+  t0: number; // the roots in the caller's units, t0 ≤ t1 (NaN when Δ' < 0)
+  t1: number;
+  sD: number; // D was multiplied by sD
+  sL: number; // L and r were multiplied by sL
+}
+
+export interface PlaneSolution {
+  code: number;
+  t: number;
+  nx: number; // unit normal of the plane
+  ny: number;
+  nz: number;
+  denom: number; // n·D
+  numer: number; // n·(P₀ − O)
+  sN: number; // n was multiplied by sN (t does not change)
+}
+
+export function newSphereSolution(): SphereSolution {
+  const s = REASON_CODE['invalid-input'];
+  return {
+    code: s,
+    t: NaN,
+    nx: NaN,
+    ny: NaN,
+    nz: NaN,
+    a: NaN,
+    halfB: NaN,
+    c: NaN,
+    disc: NaN,
+    t0: NaN,
+    t1: NaN,
+    sD: 1,
+    sL: 1,
+  };
+}
+
+export function newPlaneSolution(): PlaneSolution {
+  const s = REASON_CODE['invalid-input'];
+  return { code: s, t: NaN, nx: NaN, ny: NaN, nz: NaN, denom: NaN, numer: NaN, sN: 1 };
+}
