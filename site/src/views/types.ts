@@ -32,6 +32,8 @@ export interface Marker {
   readonly label: string; // 'hit' | 'entry' | 'exit' | 'probe' | …, plain text, never HTML
   readonly kind: 'hit' | 'root' | 'probe' | 'miss';
   readonly normal?: V3; // unit normal to draw at the point, if any
+  /** Transform section: the normal carried back with M instead of (M⁻¹)ᵀ, drawn as the wrong one. */
+  readonly wrongNormal?: V3;
 }
 
 /** Everything a 3D view needs, all already computed. */
@@ -48,6 +50,22 @@ export interface ViewModel {
   readonly markers: readonly Marker[];
   /** The case the scene is in (for highlight colour / caption), e.g. 'hit', 'parallel'. */
   readonly caseName: string;
-  /** Geometric view only: closest point of the ray to C, and the half-chord. */
-  readonly geometric?: { readonly tca: number; readonly closest: V3; readonly halfChord: number | null };
+  /** Plain-text caption for the case (e.g. 'Origin inside: the hit is t₁'); defaults to caseName. */
+  readonly caseLabel?: string;
+  /**
+   * Geometric view only: closest point of the ray to C at t = tca, and the half-chord in units
+   * of t (the roots are tca ± halfChord; null when the ray misses).
+   */
+  readonly geometric?: {
+    readonly tca: number;
+    readonly closest: V3;
+    readonly halfChord: number | null;
+  };
+}
+
+/** A mark on the t number line (TLine): a root, hit, probe or a miss's value (NaN is listed off the line). */
+export interface TMark {
+  readonly t: number;
+  readonly label: string;
+  readonly kind: Marker['kind'];
 }
