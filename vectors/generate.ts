@@ -28,7 +28,7 @@ import {
   type SphereInput,
   type SphereSolution,
   type V3,
-} from './oracle.ts';
+} from './oracle.js';
 
 // ---------------------------------------------------------------------------------------------
 // Deterministic helpers
@@ -115,6 +115,8 @@ function textbookF64Disc(O: V3, D: V3, C: V3, r: number): number {
 type Flag =
   | 'either-acceptable'
   | 'either-acceptable-32'
+  | 'any-acceptable'
+  | 'any-acceptable-32'
   | 'front-face-either'
   | 'front-face-either-32'
   | 'f32-unsafe'
@@ -133,6 +135,8 @@ type Flag =
 const FLAG_ORDER: readonly Flag[] = [
   'either-acceptable',
   'either-acceptable-32',
+  'any-acceptable',
+  'any-acceptable-32',
   'front-face-either',
   'front-face-either-32',
   'f32-unsafe',
@@ -236,6 +240,7 @@ function expectationBlocks(
     flags.add('either-acceptable');
   }
   if (an64?.frontFaceEither) flags.add('front-face-either');
+  if (an64?.anyAcceptable) flags.add('any-acceptable');
   out.tolerance = tolJson(an64);
   out.expected32 = resultJson(
     sol32.result,
@@ -252,6 +257,7 @@ function expectationBlocks(
     flags.add('either-acceptable-32');
   }
   if (an32?.frontFaceEither) flags.add('front-face-either-32');
+  if (an32?.anyAcceptable) flags.add('any-acceptable-32');
   out.tolerance32 = tolJson(an32);
   return out;
 }
@@ -351,6 +357,9 @@ function sphereCase(
     'FF',
     flags.has('front-face-either') ? '1' : '0',
     flags.has('front-face-either-32') ? '1' : '0',
+    'ANY',
+    flags.has('any-acceptable') ? '1' : '0',
+    flags.has('any-acceptable-32') ? '1' : '0',
   ].join(' ');
   return { json, line };
 }
@@ -429,6 +438,9 @@ function planeCase(
     'FF',
     flags.has('front-face-either') ? '1' : '0',
     flags.has('front-face-either-32') ? '1' : '0',
+    'ANY',
+    flags.has('any-acceptable') ? '1' : '0',
+    flags.has('any-acceptable-32') ? '1' : '0',
   ].join(' ');
   return { json, line };
 }
@@ -1838,7 +1850,8 @@ export function generate(): { json: string; txt: string; count: number } {
     '# <id> <primitive> ox oy oz dx dy dz <px py pz nx ny nz | cx cy cz r> tMin tMax',
     '#   E64 <reason> <t px py pz nx ny nz frontFace | -> tolT tolP tolN either',
     '#   E32 <reason> <t px py pz nx ny nz frontFace | -> tolT tolP tolN either',
-    '#   A64 <reason t px py pz nx ny nz frontFace | reason - | none -> A32 <same> FF <ffEither64> <ffEither32>',
+    '#   A64 <reason t px py pz nx ny nz frontFace | reason - | none -> A32 <same>',
+    '#   FF <ffEither64> <ffEither32> ANY <anyAcceptable64> <anyAcceptable32>',
   ];
   return {
     json: pretty(doc) + '\n',

@@ -754,6 +754,11 @@ export interface Analysis {
   readonly exactChain: boolean;
   /** within the grazing band (sphere) or the near-parallel band (plane) */
   readonly band: boolean;
+  /**
+   * the classification itself is rounding noise (plane: inside the near-parallel band, where
+   * the sign of n·D is not resolved): any valid result passes
+   */
+  readonly anyAcceptable: boolean;
   /** a root within the t tolerance of tMin or tMax */
   readonly rangeEdge: boolean;
   /** the other result a correct implementation may return, if any */
@@ -812,12 +817,15 @@ export function analyzeSphere(sol: SphereSolution): Analysis | null {
     }
   }
   if (alternative && sameResult(alternative, sol.result)) alternative = undefined;
+  // A grazing hit (expected or alternative) has D·N near 0: its frontFace is rounding.
   const frontFaceEither =
-    sol.result.hit && !exactChain && Math.sqrt(Math.abs(sol.rho!)) <= 2 * tolerance.normal;
+    (sol.result.hit && !exactChain && Math.sqrt(Math.abs(sol.rho!)) <= 2 * tolerance.normal) ||
+    (band && alternative?.hit === true);
   return {
     tolerance,
     exactChain,
     band,
+    anyAcceptable: false,
     rangeEdge,
     ...(alternative ? { alternative } : {}),
     frontFaceEither,
@@ -835,7 +843,8 @@ export function analyzePlane(sol: PlaneSolution): Analysis | null {
   const denomExact = allRepresentable(dotPartials(x.n, x.D), fmt);
   const band = !denomExact && Math.abs(roundDy(x.denom)) <= 8 * u * absDot(x.n, x.D);
   let alternative: Result | undefined;
-  if (band && sol.result.hit) {
+  // Inside the band the sign of n·D is noise: parallel is the contract's near-parallel answer.
+  if (band && sol.result.reason !== 'parallel') {
     alternative = { hit: false, reason: 'parallel' };
   }
   let rangeEdge = false;
@@ -854,6 +863,7 @@ export function analyzePlane(sol: PlaneSolution): Analysis | null {
     tolerance,
     exactChain,
     band,
+    anyAcceptable: band,
     rangeEdge,
     ...(alternative ? { alternative } : {}),
     frontFaceEither,
