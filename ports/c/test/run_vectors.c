@@ -23,7 +23,7 @@ typedef struct vcase {
     double in[16]; /* origin, direction, then point+normal (plane) or center+radius (sphere), then tMin, tMax */
     expect e64, e32, a64, a32;
     double tol64[3], tol32[3];
-    int either64, either32, ff_either64, ff_either32;
+    int either64, either32, ff_either64, ff_either32, any64, any32;
 } vcase;
 
 static char *read_file(const char *path)
@@ -105,7 +105,7 @@ static int parse_line(char *line, vcase *c)
     for (i = 0; i < nin; i++) if (!parse_num(tok[k++], &c->in[i])) return 0;
     if (!parse_expect(tok, ntok, &k, "E64", &c->e64, c->tol64, &c->either64)) return 0;
     if (!parse_expect(tok, ntok, &k, "E32", &c->e32, c->tol32, &c->either32)) return 0;
-    /* optional: A64 <result> A32 <result> FF <0|1> <0|1> (the alternatives and front-face freedom) */
+    /* optional: A64 <result> A32 <result> FF <0|1> <0|1> ANY <0|1> <0|1> (alternatives, open front face, any valid result) */
     if (k < ntok && strcmp(tok[k], "A64") == 0) { k++; if (!parse_result(tok, ntok, &k, &c->a64)) return 0; }
     if (k < ntok && strcmp(tok[k], "A32") == 0) { k++; if (!parse_result(tok, ntok, &k, &c->a32)) return 0; }
     if (k < ntok && strcmp(tok[k], "FF") == 0) {
@@ -114,6 +114,14 @@ static int parse_line(char *line, vcase *c)
         c->ff_either64 = x == 1;
         if (!parse_num(tok[k + 2], &x)) return 0;
         c->ff_either32 = x == 1;
+        k += 3;
+    }
+    if (k < ntok && strcmp(tok[k], "ANY") == 0) {
+        if (k + 3 > ntok) return 0;
+        if (!parse_num(tok[k + 1], &x)) return 0;
+        c->any64 = x == 1;
+        if (!parse_num(tok[k + 2], &x)) return 0;
+        c->any32 = x == 1;
         k += 3;
     }
     return k == ntok;
@@ -132,15 +140,18 @@ static int matches(int hit, rh_reason reason, double t, const double point[3], c
     return front == want->front_face || ff_either;
 }
 
-/* One precision's verdict: the expected result, or the alternative, or (a line without its
- * alternative but with the either flag) any result on the other side of hit/miss. */
+/* One precision's verdict: 1 the expected result, 2 the alternative, or (a line without its
+ * alternative but with the either flag) any result on the other side of hit/miss; with the
+ * any flag (a plane inside the near-parallel band) 3 any valid result: parallel, behind, beyond
+ * or a hit with a finite t; 0 a failure. */
 static int verdict(int hit, rh_reason reason, double t, const double point[3], const double normal[3], int front,
-                   const expect *e, const expect *alt, const double tol[3], int either, int ff_either)
+                   const expect *e, const expect *alt, const double tol[3], int either, int ff_either, int any)
 {
     if (matches(hit, reason, t, point, normal, front, e, tol, ff_either)) return 1;
-    if (!either) return 0;
-    if (alt->present) return matches(hit, reason, t, point, normal, front, alt, tol, ff_either);
-    return hit != (e->reason == RH_HIT);
+    if (either && alt->present && matches(hit, reason, t, point, normal, front, alt, tol, ff_either)) return 2;
+    if (either && !alt->present && hit != (e->reason == RH_HIT)) return 2;
+    if (any && (reason == RH_PARALLEL || reason == RH_BEHIND || reason == RH_BEYOND || (hit && isfinite(t)))) return 3;
+    return 0;
 }
 
 static rh_vec3 v3(const double *p) { rh_vec3 v; v.x = p[0]; v.y = p[1]; v.z = p[2]; return v; }
@@ -159,10 +170,12 @@ static void describe(const char *what, int hit, rh_reason reason, double t, cons
 }
 
 /* Runs one case in double and float; returns 1 if double failed, 2 if float failed, 3 if both. */
+static long alt64 = 0, alt32 = 0, any64n = 0, any32n = 0;
+
 static int run_case(const vcase *c)
 {
     const double *in = c->in;
-    int nrange = c->sphere ? 10 : 12, fails = 0;
+    int nrange = c->sphere ? 10 : 12, fails = 0, v;
     double tmin = in[nrange], tmax = in[nrange + 1], p[3], n[3], pf[3], nf[3];
     rh_result d;
     rh_result_f f;
@@ -188,13 +201,23 @@ static int run_case(const vcase *c)
     pf[0] = f.point.x; pf[1] = f.point.y; pf[2] = f.point.z;
     nf[0] = f.normal.x; nf[1] = f.normal.y; nf[2] = f.normal.z;
     if (d.hit && !isfinite(d.t)) { printf("FAIL %s: double hit with a non-finite t\n", c->id); fails |= 1; }
-    else if (!verdict(d.hit, d.reason, d.t, p, n, d.front_face, &c->e64, &c->a64, c->tol64, c->either64, c->ff_either64)) {
+    else if ((v = verdict(d.hit, d.reason, d.t, p, n, d.front_face, &c->e64, &c->a64, c->tol64, c->either64,
+                          c->ff_either64, c->any64)) != 0) {
+        alt64 += v == 2;
+        any64n += v == 3;
+        if (v > 1) printf("note %s (double) passed as %s\n", c->id, v == 2 ? "the alternative" : "any-acceptable");
+    } else {
         printf("FAIL %s (double)\n", c->id);
         describe("double", d.hit, d.reason, d.t, p, n, d.front_face, &c->e64);
         fails |= 1;
     }
     if (f.hit && !isfinite(f.t)) { printf("FAIL %s: float hit with a non-finite t\n", c->id); fails |= 2; }
-    else if (!verdict(f.hit, f.reason, f.t, pf, nf, f.front_face, &c->e32, &c->a32, c->tol32, c->either32, c->ff_either32)) {
+    else if ((v = verdict(f.hit, f.reason, f.t, pf, nf, f.front_face, &c->e32, &c->a32, c->tol32, c->either32,
+                          c->ff_either32, c->any32)) != 0) {
+        alt32 += v == 2;
+        any32n += v == 3;
+        if (v > 1) printf("note %s (float) passed as %s\n", c->id, v == 2 ? "the alternative" : "any-acceptable");
+    } else {
         printf("FAIL %s (float)\n", c->id);
         describe("float", f.hit, f.reason, f.t, pf, nf, f.front_face, &c->e32);
         fails |= 2;
@@ -265,18 +288,20 @@ int main(int argc, char **argv)
     }
 
     /* every id of the JSON must have run exactly once, and the header's count must match */
-    qsort(ran, (size_t)nran, sizeof *ran, cmp_str);
+    if (nran > 0) qsort(ran, (size_t)nran, sizeof *ran, cmp_str);
     for (i = 1; i < nran; i++)
         if (strcmp(ran[i - 1], ran[i]) == 0) { printf("FAIL duplicate id %s\n", ran[i]); bad++; }
     nwant = json_ids(json, &want);
     for (i = 0; i < nwant; i++)
-        if (!bsearch(&want[i], ran, (size_t)nran, sizeof *ran, cmp_str)) { printf("FAIL missing id %s\n", want[i]); missing++; }
+        if (nran == 0 || !bsearch(&want[i], ran, (size_t)nran, sizeof *ran, cmp_str)) { printf("FAIL missing id %s\n", want[i]); missing++; }
     if (nwant == 0) { printf("FAIL no case ids in %s\n", argv[2]); missing++; }
     if (declared >= 0 && declared != nran) { printf("FAIL the header declares %ld cases, %ld ran\n", declared, nran); bad++; }
     if (nwant != nran) { printf("FAIL %ld ids in the JSON, %ld cases in the line form\n", nwant, nran); bad++; }
 
-    printf("double (E64): %ld passed, %ld failed\n", pass64, fail64);
-    printf("float (E32): %ld passed, %ld failed\n", pass32, fail32);
+    printf("double (E64): %ld passed, %ld failed (%ld passed by the alternative, %ld as any-acceptable)\n", pass64,
+           fail64, alt64, any64n);
+    printf("float (E32): %ld passed, %ld failed (%ld passed by the alternative, %ld as any-acceptable)\n", pass32,
+           fail32, alt32, any32n);
     printf("%ld cases, %ld missing ids, %ld bad lines\n", nran, missing, bad);
     printf("vectors: %ld passed, %ld failed\n", pass64 + pass32, fail64 + fail32 + missing + bad);
     free(ran);
