@@ -40,3 +40,8 @@ pub use plane::intersect_ray_plane;
 pub use primitives::{InputError, Intersection, Plane, Range, Ray, Reason, Sphere};
 pub use sphere::intersect_ray_sphere;
 pub use vec3::Vec3;
+
+// The README's example runs as a doctest too.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -7,7 +7,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use rayhit::{
-    Float, Intersection, Plane, Range, Ray, Sphere, Vec3, intersect_ray_plane, intersect_ray_sphere,
+    Float, Intersection, Plane, Range, Ray, Reason, Sphere, Vec3, intersect_ray_plane,
+    intersect_ray_sphere,
 };
 use serde_json::Value;
 
@@ -106,7 +107,7 @@ fn matches<F: Float>(
             normal,
             front_face,
         } => {
-            if !want_hit {
+            if !want_hit || want_reason != "hit" {
                 return Err(format!("got a hit at t = {t:?}, expected {want_reason}"));
             }
             let close = |name: &str, got: F, want: f64, tol: f64| {
@@ -142,6 +143,16 @@ fn matches<F: Float>(
     }
 }
 
+/// What `any-acceptable` admits: `parallel`, `behind`, `beyond`, or a hit with a finite t.
+fn any_valid<F: Float>(got: &Intersection<F>) -> bool {
+    match *got {
+        Intersection::Hit { t, .. } => t.is_finite(),
+        Intersection::Miss(reason) => {
+            matches!(reason, Reason::Parallel | Reason::Behind | Reason::Beyond)
+        }
+    }
+}
+
 /// Checks one precision of one case: `expected`, or `alternative` where the flag allows it.
 /// Fields end in `suffix` (`""` or `"32"`), flags in `-suffix` (`either-acceptable-32`).
 fn check<F: Float>(case: &Value, suffix: &str) -> Result<(), String> {
@@ -151,7 +162,11 @@ fn check<F: Float>(case: &Value, suffix: &str) -> Result<(), String> {
         .iter()
         .filter_map(Value::as_str)
         .collect();
-    let flag_suffix = if suffix.is_empty() { String::new() } else { format!("-{suffix}") };
+    let flag_suffix = if suffix.is_empty() {
+        String::new()
+    } else {
+        format!("-{suffix}")
+    };
     let has = |flag: &str| flags.contains(&format!("{flag}{flag_suffix}").as_str());
     let primitive = field(case, "primitive")?
         .as_str()
@@ -162,6 +177,8 @@ fn check<F: Float>(case: &Value, suffix: &str) -> Result<(), String> {
     let any_face = has("front-face-either");
     match matches(&got, exp, tol, any_face) {
         Ok(()) => Ok(()),
+        // Near-parallel band: the sign of n·D is rounding, any valid result is correct.
+        Err(_) if has("any-acceptable") && any_valid(&got) => Ok(()),
         Err(first) if has("either-acceptable") => {
             let alt = field(case, &format!("alternative{suffix}"))?;
             matches(&got, alt, tol, any_face)
