@@ -1,0 +1,327 @@
+// The 3D view's pure drawing and interaction math: scene bounds, where the handles sit, how a
+// pointer drag or a key press becomes a proposed value. None of it is intersection math about
+// the scene — every t, hit point and normal comes in the ViewModel, computed by the library.
+
+import type { HandlePath, V3, ViewModel } from './types';
+import type { Term } from './palette';
+
+export const v3 = (x: number, y: number, z: number): V3 => ({ x, y, z });
+export const add = (p: V3, q: V3): V3 => v3(p.x + q.x, p.y + q.y, p.z + q.z);
+export const sub = (p: V3, q: V3): V3 => v3(p.x - q.x, p.y - q.y, p.z - q.z);
+export const scale = (p: V3, s: number): V3 => v3(p.x * s, p.y * s, p.z * s);
+export const dot = (p: V3, q: V3): number => p.x * q.x + p.y * q.y + p.z * q.z;
+export const cross = (p: V3, q: V3): V3 =>
+  v3(p.y * q.z - p.z * q.y, p.z * q.x - p.x * q.z, p.x * q.y - p.y * q.x);
+export const len = (p: V3): number => Math.hypot(p.x, p.y, p.z);
+export const isFiniteV = (p: V3): boolean =>
+  Number.isFinite(p.x) && Number.isFinite(p.y) && Number.isFinite(p.z);
+
+/** p / |p|, or null for a zero or non-finite vector. */
+export function normalize(p: V3): V3 | null {
+  const l = len(p);
+  return l > 0 && Number.isFinite(l) ? scale(p, 1 / l) : null;
+}
+
+/** A unit vector perpendicular to p (p need not be unit); null for a zero vector. */
+export function anyPerpendicular(p: V3): V3 | null {
+  const u = normalize(p);
+  if (!u) return null;
+  // Cross with the axis least aligned with p, so the result is never near zero.
+  const ax =
+    Math.abs(u.x) <= Math.abs(u.y) && Math.abs(u.x) <= Math.abs(u.z)
+      ? v3(1, 0, 0)
+      : Math.abs(u.y) <= Math.abs(u.z)
+        ? v3(0, 1, 0)
+        : v3(0, 0, 1);
+  return normalize(cross(u, ax));
+}
+
+/** A column-major 4×4 applied to a point. */
+export function transformPoint(m: readonly number[], p: V3): V3 {
+  const e = (i: number): number => m[i] ?? 0;
+  return v3(
+    e(0) * p.x + e(4) * p.y + e(8) * p.z + e(12),
+    e(1) * p.x + e(5) * p.y + e(9) * p.z + e(13),
+    e(2) * p.x + e(6) * p.y + e(10) * p.z + e(14),
+  );
+}
+
+/** The largest column length of a 4×4's linear part: how far it can stretch a unit length. */
+export function maxScale(m: readonly number[]): number {
+  const e = (i: number): number => m[i] ?? 0;
+  return Math.max(
+    Math.hypot(e(0), e(1), e(2)),
+    Math.hypot(e(4), e(5), e(6)),
+    Math.hypot(e(8), e(9), e(10)),
+  );
+}
+
+export interface Bounds {
+  readonly center: V3;
+  readonly radius: number;
+}
+
+/** A sphere around everything the view draws: O, the tip of D, the primitive and the markers. */
+export function sceneBounds(model: ViewModel): Bounds {
+  const pts: V3[] = [model.origin, add(model.origin, model.direction)];
+  const radii: Array<[V3, number]> = [];
+  const m = model.matrix;
+  if (model.sphere) {
+    const c = m ? transformPoint(m, model.sphere.center) : model.sphere.center;
+    radii.push([c, model.sphere.radius * (m ? maxScale(m) : 1)]);
+  }
+  if (model.plane) pts.push(m ? transformPoint(m, model.plane.point) : model.plane.point);
+  for (const mk of model.markers) pts.push(mk.point);
+  if (model.geometric) pts.push(model.geometric.closest);
+  const fin = pts.filter(isFiniteV);
+  const fr = radii.filter(([c, r]) => isFiniteV(c) && Number.isFinite(r));
+  for (const [c] of fr) fin.push(c);
+  if (fin.length === 0) return { center: v3(0, 0, 0), radius: 1 };
+  // Box centre of the points, then the radius that covers every point and sphere; halves avoid overflow.
+  const lo = fin.reduce((a, p) => v3(Math.min(a.x, p.x), Math.min(a.y, p.y), Math.min(a.z, p.z)));
+  const hi = fin.reduce((a, p) => v3(Math.max(a.x, p.x), Math.max(a.y, p.y), Math.max(a.z, p.z)));
+  const center = v3(lo.x / 2 + hi.x / 2, lo.y / 2 + hi.y / 2, lo.z / 2 + hi.z / 2);
+  let radius = 0;
+  for (const p of fin) radius = Math.max(radius, len(sub(p, center)));
+  for (const [c, r] of fr) radius = Math.max(radius, len(sub(c, center)) + r);
+  if (!(radius > 0) || !Number.isFinite(radius)) radius = Math.max(1, len(center) * 1e-3) || 1;
+  return { center, radius };
+}
+
+/**
+ * How far to draw the ray: t in [−tBack, tFar] covers every point within the bounds, since
+ * |O + tD − centre| ≤ R needs |t|·|D| ≤ |O − centre| + R. A conservative bound, no root-solving.
+ */
+export function rayExtent(model: ViewModel, b: Bounds): { tBack: number; tFar: number } {
+  const dl = len(model.direction);
+  if (!(dl > 0) || !Number.isFinite(dl)) return { tBack: 0, tFar: 0 };
+  const reach = (len(sub(model.origin, b.center)) + b.radius) / dl;
+  const tFar = Number.isFinite(reach) ? reach * 1.15 : Number.MAX_VALUE / 4;
+  return { tBack: tFar * 0.6, tFar };
+}
+
+export type HandleId = 'O' | 'D' | 'P0' | 'n' | 'C' | 'r' | 'probe';
+
+export interface Handle {
+  readonly id: HandleId;
+  readonly path: HandlePath;
+  /** The term whose colour it takes. */
+  readonly term: Term;
+  /** Short on-screen label and the name announced to screen readers. */
+  readonly label: string;
+  readonly name: string;
+  readonly point: V3;
+}
+
+/** Length of the drawn normal arrow (its tip is the n handle): a fraction of the scene. */
+export function normalLength(b: Bounds): number {
+  return b.radius * 0.35;
+}
+
+/**
+ * The drag handles a model shows. `sideways` is the unit screen-right vector of the camera,
+ * where the radius handle sits on the sphere's outline. Transformed primitives (a matrix is
+ * set) are placed by the section's matrix fields, so they get no handles here.
+ */
+export function handlesFor(model: ViewModel, b: Bounds, sideways: V3): Handle[] {
+  const out: Handle[] = [
+    {
+      id: 'O',
+      path: 'ray.origin',
+      term: 'O',
+      label: 'O',
+      name: 'ray origin O',
+      point: model.origin,
+    },
+    {
+      id: 'D',
+      path: 'ray.direction',
+      term: 'D',
+      label: 'D',
+      name: 'tip of the direction D (the point at t = 1)',
+      point: add(model.origin, model.direction),
+    },
+  ];
+  if (model.plane && !model.matrix) {
+    const n = normalize(model.plane.normal);
+    out.push({
+      id: 'P0',
+      path: 'plane.point',
+      term: 'P0',
+      label: 'P₀',
+      name: 'plane point P₀',
+      point: model.plane.point,
+    });
+    if (n)
+      out.push({
+        id: 'n',
+        path: 'plane.normal',
+        term: 'n',
+        label: 'n',
+        name: 'tip of the plane normal n',
+        point: add(model.plane.point, scale(n, normalLength(b))),
+      });
+  }
+  if (model.sphere && !model.matrix) {
+    const { center, radius } = model.sphere;
+    out.push({
+      id: 'C',
+      path: 'sphere.center',
+      term: 'C',
+      label: 'C',
+      name: 'sphere centre C',
+      point: center,
+    });
+    out.push({
+      id: 'r',
+      path: 'sphere.radius',
+      term: 'r',
+      label: 'r',
+      name: 'sphere radius r (a point on the surface)',
+      point: add(center, scale(sideways, radius)),
+    });
+  }
+  const probe = model.markers.find((m) => m.kind === 'probe');
+  if (probe)
+    out.push({
+      id: 'probe',
+      path: 'tProbe',
+      term: 't',
+      label: 't',
+      name: 'probe point R(t)',
+      point: probe.point,
+    });
+  return out.filter((h) => isFiniteV(h.point));
+}
+
+/** Where the pointer's ray (from eye along dir) meets the plane through p with normal n; null if parallel. */
+export function onDragPlane(eye: V3, dir: V3, p: V3, n: V3): V3 | null {
+  const denom = dot(dir, n);
+  if (denom === 0 || !Number.isFinite(denom)) return null;
+  const s = dot(sub(p, eye), n) / denom;
+  if (!(s > 0) || !Number.isFinite(s)) return null;
+  return add(eye, scale(dir, s));
+}
+
+/**
+ * The parameter t of the point on the line O + tD closest to the pointer's ray eye + s·dir,
+ * for dragging the probe along the ray; null when the two are parallel.
+ */
+export function closestTOnLine(o: V3, d: V3, eye: V3, dir: V3): number | null {
+  const w = sub(o, eye);
+  const a = dot(d, d);
+  const b = dot(d, dir);
+  const c = dot(dir, dir);
+  const e = dot(d, w);
+  const f = dot(dir, w);
+  const den = a * c - b * b;
+  if (!(den > 1e-12 * a * c) || !Number.isFinite(den)) return null;
+  const t = (b * f - c * e) / den;
+  return Number.isFinite(t) ? t : null;
+}
+
+/** Rounds to a multiple of step's decimal precision, so proposed values print short. */
+export function roundToStep(x: number, step: number): number {
+  if (!Number.isFinite(x) || !(step > 0) || Math.abs(x) >= 1e21) return x;
+  const decimals = Math.min(100, Math.max(0, -Math.floor(Math.log10(step))));
+  const r = Number(x.toFixed(decimals));
+  return Object.is(r, -0) ? 0 : r;
+}
+
+export const roundV = (p: V3, step: number): V3 =>
+  v3(roundToStep(p.x, step), roundToStep(p.y, step), roundToStep(p.z, step));
+
+/** Keyboard and drag steps for a scene of this size: a 1·10^k step near R/50, and a tenth of it. */
+export function stepsFor(b: Bounds): { coarse: number; fine: number } {
+  const k = Math.floor(Math.log10(Math.max(b.radius, 1e-300) / 50));
+  const coarse = Math.pow(10, Math.max(-300, Math.min(300, k)));
+  return { coarse, fine: coarse / 10 };
+}
+
+/** What a dragged handle at world point x proposes. */
+export function dragValue(h: Handle, x: V3, model: ViewModel, fine: number): V3 | number | null {
+  switch (h.id) {
+    case 'O':
+    case 'P0':
+    case 'C':
+      return roundV(x, fine);
+    case 'D':
+      return roundV(sub(x, model.origin), fine);
+    case 'n':
+      return model.plane ? roundV(sub(x, model.plane.point), fine) : null;
+    case 'r':
+      return model.sphere ? roundToStep(len(sub(x, model.sphere.center)), fine) : null;
+    case 'probe':
+      return null; // the probe moves along the ray: see closestTOnLine
+  }
+}
+
+export type KeyMove = { axis: 'x' | 'y' | 'z'; sign: 1 | -1 };
+
+/** Arrow keys move x (←/→) and y (↓/↑); Page Up / Page Down move z. */
+export function keyMove(key: string): KeyMove | null {
+  switch (key) {
+    case 'ArrowRight':
+      return { axis: 'x', sign: 1 };
+    case 'ArrowLeft':
+      return { axis: 'x', sign: -1 };
+    case 'ArrowUp':
+      return { axis: 'y', sign: 1 };
+    case 'ArrowDown':
+      return { axis: 'y', sign: -1 };
+    case 'PageUp':
+      return { axis: 'z', sign: 1 };
+    case 'PageDown':
+      return { axis: 'z', sign: -1 };
+    default:
+      return null;
+  }
+}
+
+/** The current value a handle controls, as the model states it. */
+export function currentValue(h: Handle, model: ViewModel): V3 | number | null {
+  switch (h.id) {
+    case 'O':
+      return model.origin;
+    case 'D':
+      return model.direction;
+    case 'P0':
+      return model.plane?.point ?? null;
+    case 'n':
+      return model.plane?.normal ?? null;
+    case 'C':
+      return model.sphere?.center ?? null;
+    case 'r':
+      return model.sphere?.radius ?? null;
+    case 'probe':
+      return model.markers.find((m) => m.kind === 'probe')?.t ?? null;
+  }
+}
+
+/** The value one key press proposes: a vector moves one component; a number moves up with →/↑/PgUp. */
+export function keyValue(current: V3 | number, move: KeyMove, step: number): V3 | number {
+  if (typeof current === 'number') return roundToStep(current + move.sign * step, step);
+  const next = { x: current.x, y: current.y, z: current.z };
+  next[move.axis] = roundToStep(next[move.axis] + move.sign * step, step);
+  return next;
+}
+
+/** The nearest screen point within radius px of (x, y), or -1. */
+export function pickNearest(
+  pts: ReadonlyArray<{ x: number; y: number; visible: boolean }>,
+  x: number,
+  y: number,
+  radius: number,
+): number {
+  let best = -1;
+  let bestD = radius;
+  pts.forEach((p, i) => {
+    if (!p.visible) return;
+    const d = Math.hypot(p.x - x, p.y - y);
+    if (d <= bestD) {
+      best = i;
+      bestD = d;
+    }
+  });
+  return best;
+}

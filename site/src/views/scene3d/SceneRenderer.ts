@@ -1,0 +1,635 @@
+// The three.js side of Scene3D: owns the renderer, camera, controls and the meshes for one
+// ViewModel. It renders on demand only (model, size or camera changed) and reports where its
+// labels and handles landed on screen so the component can place HTML text over the canvas.
+
+import {
+  Color,
+  ConeGeometry,
+  CylinderGeometry,
+  DirectionalLight,
+  DoubleSide,
+  Float32BufferAttribute,
+  BufferGeometry,
+  Group,
+  HemisphereLight,
+  LineBasicMaterial,
+  LineSegments,
+  Matrix4,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  PerspectiveCamera,
+  PlaneGeometry,
+  Quaternion,
+  Raycaster,
+  Scene,
+  SphereGeometry,
+  Vector2,
+  Vector3,
+  WebGLRenderer,
+  type Material,
+  type Object3D,
+} from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import type { V3, ViewModel } from '../types';
+import {
+  PAGE_BACKGROUND,
+  STATE_COLOURS,
+  TERM_COLOURS,
+  caseColour,
+  caseStyle,
+  hexToInt,
+} from '../palette';
+import {
+  add,
+  anyPerpendicular,
+  handlesFor,
+  isFiniteV,
+  len,
+  normalLength,
+  normalize,
+  rayExtent,
+  scale,
+  sceneBounds,
+  sub,
+  v3,
+  type Bounds,
+  type Handle,
+  type HandleId,
+} from '../geom';
+import { formatDistinct, formatTicks, niceStep, niceTicks } from '../format';
+
+/** A text label anchored at a world point; `cls` picks its CSS look. */
+export interface LabelSpec {
+  readonly text: string;
+  readonly anchor: V3;
+  readonly colour: string;
+  readonly cls: 'marker' | 'handle' | 'tick' | 'note';
+}
+
+/** A label or handle projected to canvas pixels; visible is false behind the camera. */
+export interface ScreenPoint {
+  readonly x: number;
+  readonly y: number;
+  readonly visible: boolean;
+}
+
+export interface RenderReport {
+  readonly labels: readonly LabelSpec[];
+  readonly labelPoints: readonly ScreenPoint[];
+}
+
+const FOV = 40;
+const UP = new Vector3(0, 1, 0);
+
+export class SceneRenderer {
+  readonly renderer: WebGLRenderer;
+  readonly camera = new PerspectiveCamera(FOV, 1, 0.01, 1000);
+  readonly controls: OrbitControls;
+  private readonly scene = new Scene();
+  private readonly content = new Group();
+  private readonly handleGroup = new Group();
+  private readonly geo = {
+    cyl: new CylinderGeometry(1, 1, 1, 14, 1, false),
+    cone: new ConeGeometry(1, 1, 16, 1, false),
+    ball: new SphereGeometry(1, 20, 14),
+    sphere: new SphereGeometry(1, 56, 36),
+    square: new PlaneGeometry(2, 2),
+    grid: gridGeometry(8),
+    wire: sphereWireGeometry(),
+  };
+  private readonly mats = new Map<string, Material>();
+  private model: ViewModel | null = null;
+  private bounds: Bounds = { center: v3(0, 0, 0), radius: 1 };
+  private framed: Bounds | null = null;
+  private width = 1;
+  private height = 1;
+  private pending = 0;
+  private lost = false;
+  /** Meshes whose size is a fixed number of pixels, rescaled on every render. */
+  private screenSized: Array<{ obj: Object3D; px: number }> = [];
+  /** Tubes whose thickness is a fixed number of pixels at the orbit target. */
+  private tubes: Array<{ obj: Object3D; px: number }> = [];
+  private labels: LabelSpec[] = [];
+  private handleLabels: LabelSpec[] = [];
+  private handleMeshes = new Map<HandleId, { core: Mesh; halo: Mesh }>();
+  handles: Handle[] = [];
+  hovered: HandleId | null = null;
+  selected: HandleId | null = null;
+  private readonly raycaster = new Raycaster();
+
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    private readonly onRender: (r: RenderReport) => void,
+  ) {
+    this.renderer = new WebGLRenderer({ canvas, antialias: true, alpha: false });
+    this.renderer.setClearColor(new Color(PAGE_BACKGROUND), 1);
+    this.scene.add(new HemisphereLight(0xffffff, 0x8a8a8a, 2.4));
+    const sun = new DirectionalLight(0xffffff, 1.6);
+    sun.position.set(3, 5, 4);
+    this.scene.add(sun, this.content, this.handleGroup);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.enableDamping = false;
+    this.controls.addEventListener('change', () => this.requestRender());
+  }
+
+  get contextLost(): boolean {
+    return this.lost;
+  }
+
+  /** Marks the GL context lost (no rendering) or restored (rebuild everything, then render). */
+  setContextLost(lost: boolean): void {
+    this.lost = lost;
+    if (lost) {
+      cancelAnimationFrame(this.pending);
+      this.pending = 0;
+    } else if (this.model) {
+      this.setModel(this.model);
+    }
+  }
+
+  setSize(width: number, height: number, dpr: number): void {
+    this.width = Math.max(1, Math.round(width));
+    this.height = Math.max(1, Math.round(height));
+    this.renderer.setPixelRatio(Math.min(2, Math.max(1, dpr)));
+    this.renderer.setSize(this.width, this.height, false);
+    this.camera.aspect = this.width / this.height;
+    if (this.framed) this.frame(this.framed);
+    this.requestRender();
+  }
+
+  /** Rebuilds the meshes for a new model; reframes the camera when the scene's size changed a lot. */
+  setModel(model: ViewModel, opts: { keepCamera?: boolean } = {}): void {
+    this.model = model;
+    this.bounds = sceneBounds(model);
+    const f = this.framed;
+    const far =
+      !f ||
+      this.bounds.radius > f.radius * 2.5 ||
+      this.bounds.radius < f.radius / 4 ||
+      len(sub(this.bounds.center, f.center)) > f.radius * 1.5;
+    if (far && !opts.keepCamera) this.frame(this.bounds);
+    this.build();
+    this.requestRender();
+  }
+
+  /** Puts the camera back on the whole scene. */
+  resetView(): void {
+    this.frame(this.bounds);
+    this.requestRender();
+  }
+
+  requestRender(): void {
+    if (this.pending || this.lost) return;
+    this.pending = requestAnimationFrame(() => {
+      this.pending = 0;
+      this.render();
+    });
+  }
+
+  /** Renders now (used by requestRender's frame, and by tests wanting a synchronous frame). */
+  render(): void {
+    if (this.lost || !this.model) return;
+    const target = this.controls.target;
+    const d = this.camera.position.distanceTo(target);
+    this.camera.near = Math.max(d * 0.01, Number.MIN_VALUE);
+    this.camera.far = d * 2 + this.bounds.radius * 10;
+    this.camera.updateProjectionMatrix();
+    this.camera.updateMatrixWorld();
+    this.layoutHandles();
+    const wpp = (dist: number): number =>
+      (2 * dist * Math.tan(((FOV / 2) * Math.PI) / 180)) / this.height;
+    const camPos = this.camera.position;
+    for (const { obj, px } of this.screenSized) {
+      const s = px * wpp(obj.position.distanceTo(camPos));
+      if (Number.isFinite(s) && s > 0) obj.scale.setScalar(s);
+    }
+    const tubeScale = wpp(d);
+    for (const { obj, px } of this.tubes) {
+      const r = px * tubeScale;
+      obj.scale.x = r;
+      obj.scale.z = r;
+    }
+    this.renderer.render(this.scene, this.camera);
+    const labels = [...this.labels, ...this.handleLabels];
+    this.onRender({ labels, labelPoints: labels.map((l) => this.project(l.anchor)) });
+  }
+
+  /** Canvas-pixel position of a world point. */
+  project(p: V3): ScreenPoint {
+    const v = new Vector3(p.x, p.y, p.z).project(this.camera);
+    const visible = v.z > -1 && v.z < 1 && Number.isFinite(v.x) && Number.isFinite(v.y);
+    return {
+      x: ((v.x + 1) / 2) * this.width,
+      y: ((1 - v.y) / 2) * this.height,
+      visible,
+    };
+  }
+
+  /** The pointer's ray through canvas pixel (x, y). */
+  pointerRay(x: number, y: number): { eye: V3; dir: V3 } {
+    this.raycaster.setFromCamera(
+      new Vector2((x / this.width) * 2 - 1, 1 - (y / this.height) * 2),
+      this.camera,
+    );
+    const { origin, direction } = this.raycaster.ray;
+    return {
+      eye: v3(origin.x, origin.y, origin.z),
+      dir: v3(direction.x, direction.y, direction.z),
+    };
+  }
+
+  /** The camera's forward and screen-right unit vectors. */
+  cameraAxes(): { forward: V3; right: V3 } {
+    const f = new Vector3();
+    this.camera.getWorldDirection(f);
+    const r = new Vector3().crossVectors(f, this.camera.up).normalize();
+    return { forward: v3(f.x, f.y, f.z), right: v3(r.x, r.y, r.z) };
+  }
+
+  get sceneBounds(): Bounds {
+    return this.bounds;
+  }
+
+  dispose(): void {
+    cancelAnimationFrame(this.pending);
+    this.controls.dispose();
+    this.content.clear();
+    this.handleGroup.clear();
+    for (const g of Object.values(this.geo)) g.dispose();
+    for (const m of this.mats.values()) m.dispose();
+    this.renderer.dispose();
+  }
+
+  private frame(b: Bounds): void {
+    this.framed = b;
+    const half = ((FOV / 2) * Math.PI) / 180;
+    const hHalf = Math.atan(Math.tan(half) * this.camera.aspect);
+    const dist = (b.radius / Math.sin(Math.min(half, hHalf))) * 1.02;
+    const dir = new Vector3(0.85, 0.55, 1.45).normalize();
+    const c = new Vector3(b.center.x, b.center.y, b.center.z);
+    this.camera.position.copy(c).addScaledVector(dir, dist);
+    this.camera.up.copy(UP);
+    this.controls.target.copy(c);
+    this.controls.minDistance = dist * 0.05;
+    this.controls.maxDistance = dist * 8;
+    this.camera.lookAt(c);
+    this.controls.update();
+  }
+
+  private mat(
+    kind: 'basic' | 'lambert' | 'line' | 'overlay',
+    colour: string,
+    opacity = 1,
+  ): Material {
+    const key = `${kind}:${colour}:${opacity}`;
+    let m = this.mats.get(key);
+    if (!m) {
+      const transparent = opacity < 1;
+      const common = { color: hexToInt(colour), transparent, opacity, depthWrite: !transparent };
+      m =
+        kind === 'lambert'
+          ? new MeshLambertMaterial({ ...common, side: DoubleSide })
+          : kind === 'line'
+            ? new LineBasicMaterial(common)
+            : kind === 'overlay'
+              ? new MeshBasicMaterial({ ...common, depthTest: false, depthWrite: false })
+              : new MeshBasicMaterial({ ...common, side: DoubleSide });
+      this.mats.set(key, m);
+    }
+    return m;
+  }
+
+  /** A cylinder from p to q, `px` pixels thick at the orbit target. */
+  private tube(p: V3, q: V3, colour: string, px: number, opacity = 1): Mesh | null {
+    const d = sub(q, p);
+    const l = len(d);
+    const u = normalize(d);
+    if (!u || !(l > 0) || !isFiniteV(p)) return null;
+    const m = new Mesh(this.geo.cyl, this.mat('basic', colour, opacity));
+    m.position.set(p.x + d.x / 2, p.y + d.y / 2, p.z + d.z / 2);
+    m.quaternion.setFromUnitVectors(UP, new Vector3(u.x, u.y, u.z));
+    m.scale.set(1, l, 1);
+    if (opacity < 1) m.renderOrder = 2;
+    this.content.add(m);
+    this.tubes.push({ obj: m, px });
+    return m;
+  }
+
+  /** A tube made of `n` dashes. */
+  private dashed(p: V3, q: V3, colour: string, px: number, n: number): void {
+    const d = sub(q, p);
+    for (let i = 0; i < n; i++) {
+      const a = add(p, scale(d, i / n));
+      const b = add(p, scale(d, (i + 0.55) / n));
+      this.tube(a, b, colour, px);
+    }
+  }
+
+  /** An arrow from p along unit u, length l, with a cone head. */
+  private arrow(p: V3, u: V3, l: number, colour: string, dashedShaft = false): void {
+    const neck = add(p, scale(u, l * 0.8));
+    if (dashedShaft) this.dashed(p, neck, colour, 2, 6);
+    else this.tube(p, neck, colour, 2.4);
+    const head = new Mesh(this.geo.cone, this.mat('basic', colour));
+    const hl = l * 0.2;
+    head.position.set(neck.x + (u.x * hl) / 2, neck.y + (u.y * hl) / 2, neck.z + (u.z * hl) / 2);
+    head.quaternion.setFromUnitVectors(UP, new Vector3(u.x, u.y, u.z));
+    head.scale.set(hl * 0.32, hl, hl * 0.32);
+    this.content.add(head);
+  }
+
+  /** A ball of a fixed pixel diameter. */
+  private dot(p: V3, colour: string, px: number, overlay = false): Mesh | null {
+    if (!isFiniteV(p)) return null;
+    const m = new Mesh(this.geo.ball, this.mat(overlay ? 'overlay' : 'basic', colour));
+    m.position.set(p.x, p.y, p.z);
+    if (overlay) m.renderOrder = 8;
+    this.content.add(m);
+    this.screenSized.push({ obj: m, px: px / 2 });
+    return m;
+  }
+
+  private build(): void {
+    const model = this.model;
+    if (!model) return;
+    this.content.clear();
+    this.screenSized = [];
+    this.tubes = [];
+    this.labels = [];
+    const b = this.bounds;
+    const o = model.origin;
+    const dir = model.direction;
+    const { tBack, tFar } = rayExtent(model, b);
+    const at = (t: number): V3 => add(o, scale(dir, t));
+    const hasHit = model.markers.some((m) => m.kind === 'hit');
+    const style = caseStyle(model.caseName, hasHit);
+
+    // The primitive first, so its translucent surface sorts behind the ray's overlays.
+    if (model.plane) this.buildPlane(model, b);
+    if (model.sphere) this.buildSphere(model);
+
+    // The ray: solid for t ≥ 0, dashed for t < 0, the [tMin, tMax] window as a wide band.
+    if (tFar > 0 && isFiniteV(o) && isFiniteV(dir)) {
+      this.tube(o, at(tFar), STATE_COLOURS.ray, 2.2);
+      this.dashed(at(-tBack), o, STATE_COLOURS.ray, 2.2, 14);
+      const lo = Math.max(model.tMin, -tBack);
+      const hi = Math.min(model.tMax, tFar);
+      if (lo < hi) this.tube(at(lo), at(hi), TERM_COLOURS.t, 9, 0.3);
+      const wlabel =
+        model.tMax === Infinity
+          ? `window [${model.tMin === 0 ? '0' : 'tMin'}, ∞)`
+          : 'window [tMin, tMax]';
+      if (lo < hi)
+        this.labels.push({
+          text: wlabel,
+          anchor: at(lo + (hi - lo) * 0.62),
+          colour: TERM_COLOURS.t,
+          cls: 'note',
+        });
+      else
+        this.labels.push({
+          text: 'window off view',
+          anchor: at(model.tMin > 0 ? tFar : -tBack),
+          colour: TERM_COLOURS.t,
+          cls: 'note',
+        });
+      this.buildTicks(model, at, -tBack, tFar, b);
+    }
+
+    // Hits and roots, with their normals.
+    const ts = formatDistinct(model.markers.map((m) => m.t));
+    const nl = normalLength(b) * 0.85;
+    model.markers.forEach((m, i) => {
+      if (!isFiniteV(m.point)) return;
+      const colour =
+        m.kind === 'hit'
+          ? caseColour(style)
+          : m.kind === 'miss'
+            ? STATE_COLOURS.miss
+            : TERM_COLOURS.t;
+      if (m.kind !== 'probe') this.dot(m.point, colour, m.kind === 'hit' ? 13 : 10);
+      const text = Number.isFinite(m.t) ? `${m.label}  t = ${ts[i]}` : m.label;
+      this.labels.push({ text, anchor: m.point, colour, cls: 'marker' });
+      const n = m.normal && normalize(m.normal);
+      if (n) this.arrow(m.point, n, nl, TERM_COLOURS.n);
+      const wrong = m.wrongNormal && normalize(m.wrongNormal);
+      if (wrong) {
+        this.arrow(m.point, wrong, nl, STATE_COLOURS.miss, true);
+        this.labels.push({
+          text: 'M·n (wrong)',
+          anchor: add(m.point, scale(wrong, nl)),
+          colour: STATE_COLOURS.miss,
+          cls: 'note',
+        });
+      }
+      if (n)
+        this.labels.push({
+          text: 'normal',
+          anchor: add(m.point, scale(n, nl)),
+          colour: TERM_COLOURS.n,
+          cls: 'note',
+        });
+    });
+
+    if (model.geometric) this.buildGeometric(model, at);
+    this.buildHandles();
+  }
+
+  private buildTicks(
+    model: ViewModel,
+    at: (t: number) => V3,
+    lo: number,
+    hi: number,
+    b: Bounds,
+  ): void {
+    const perp = anyPerpendicular(model.direction);
+    if (!perp || !(hi > lo)) return;
+    const ticks = niceTicks(lo, hi, 8);
+    const labels = formatTicks(ticks, niceStep(hi - lo, 8));
+    const h = b.radius * 0.025;
+    ticks.forEach((t, i) => {
+      const p = at(t);
+      this.tube(add(p, scale(perp, -h)), add(p, scale(perp, h)), STATE_COLOURS.ray, 1.6);
+      if (t !== 0)
+        this.labels.push({
+          text: `t=${labels[i]}`,
+          anchor: add(p, scale(perp, -h * 2.2)),
+          colour: STATE_COLOURS.ray,
+          cls: 'tick',
+        });
+    });
+  }
+
+  private buildPlane(model: ViewModel, b: Bounds): void {
+    const plane = model.plane;
+    if (!plane) return;
+    const n = normalize(plane.normal);
+    if (!n || !isFiniteV(plane.point)) return;
+    const hit = model.markers.find((m) => m.kind === 'hit');
+    const group = new Group();
+    if (model.matrix) {
+      group.matrixAutoUpdate = false;
+      group.matrix.copy(new Matrix4().fromArray([...model.matrix]));
+    }
+    // Centred on the hit (world space only), large enough to hold P₀ as well.
+    const centre = !model.matrix && hit && isFiniteV(hit.point) ? hit.point : plane.point;
+    const hs = Math.max(b.radius * 0.8, len(sub(plane.point, centre)) * 1.2);
+    const q = new Quaternion().setFromUnitVectors(new Vector3(0, 0, 1), new Vector3(n.x, n.y, n.z));
+    const surf = new Mesh(this.geo.square, this.mat('basic', TERM_COLOURS.P0, 0.1));
+    const grid = new LineSegments(this.geo.grid, this.mat('line', TERM_COLOURS.P0, 0.45));
+    for (const m of [surf, grid]) {
+      m.position.set(centre.x, centre.y, centre.z);
+      m.quaternion.copy(q);
+      m.scale.setScalar(hs);
+      m.renderOrder = 1;
+      group.add(m);
+    }
+    this.content.add(group);
+    if (!model.matrix) {
+      const l = normalLength(b);
+      this.arrow(plane.point, n, l, TERM_COLOURS.n);
+      this.dot(plane.point, TERM_COLOURS.P0, 8);
+      this.labels.push({
+        text: 'plane',
+        anchor: add(centre, scale(anyPerpendicular(n) ?? v3(1, 0, 0), hs * 0.9)),
+        colour: TERM_COLOURS.P0,
+        cls: 'note',
+      });
+    }
+  }
+
+  private buildSphere(model: ViewModel): void {
+    const s = model.sphere;
+    if (!s || !isFiniteV(s.center) || !(s.radius > 0) || !Number.isFinite(s.radius)) return;
+    const group = new Group();
+    if (model.matrix) {
+      group.matrixAutoUpdate = false;
+      group.matrix.copy(new Matrix4().fromArray([...model.matrix]));
+    }
+    const surf = new Mesh(this.geo.sphere, this.mat('lambert', TERM_COLOURS.C, 0.22));
+    const wire = new LineSegments(this.geo.wire, this.mat('line', TERM_COLOURS.C, 0.5));
+    for (const m of [surf, wire]) {
+      m.position.set(s.center.x, s.center.y, s.center.z);
+      m.scale.setScalar(s.radius);
+      m.renderOrder = 1;
+      group.add(m);
+    }
+    this.content.add(group);
+    if (!model.matrix) this.dot(s.center, TERM_COLOURS.C, 8);
+  }
+
+  private buildGeometric(model: ViewModel, at: (t: number) => V3): void {
+    const g = model.geometric;
+    const s = model.sphere;
+    if (!g || !s || !isFiniteV(g.closest)) return;
+    this.dot(g.closest, TERM_COLOURS.t, 9);
+    this.labels.push({
+      text: 'closest point (t_ca)',
+      anchor: g.closest,
+      colour: TERM_COLOURS.t,
+      cls: 'marker',
+    });
+    const c = model.matrix ? null : s.center;
+    if (c) {
+      this.dashed(g.closest, c, TERM_COLOURS.C, 2, 10);
+      this.labels.push({
+        text: 'd ⟂ ray',
+        anchor: add(g.closest, scale(sub(c, g.closest), 0.5)),
+        colour: TERM_COLOURS.C,
+        cls: 'note',
+      });
+    }
+    if (g.halfChord !== null && Number.isFinite(g.halfChord) && g.halfChord > 0) {
+      const p = at(g.tca - g.halfChord);
+      const q = at(g.tca + g.halfChord);
+      this.tube(p, q, TERM_COLOURS.r, 5, 0.75);
+      this.labels.push({
+        text: 'half-chord',
+        anchor: add(g.closest, scale(sub(q, g.closest), 0.5)),
+        colour: TERM_COLOURS.r,
+        cls: 'note',
+      });
+      if (c) this.dashed(c, q, TERM_COLOURS.r, 2, 10);
+    }
+  }
+
+  private buildHandles(): void {
+    this.handleGroup.clear();
+    this.handleMeshes.clear();
+    this.handles = [];
+    if (!this.model) return;
+    const right = this.cameraAxes().right;
+    for (const h of handlesFor(this.model, this.bounds, right)) {
+      const halo = new Mesh(this.geo.ball, this.mat('overlay', PAGE_BACKGROUND));
+      const core = new Mesh(this.geo.ball, this.mat('overlay', TERM_COLOURS[h.term]));
+      halo.renderOrder = 9;
+      core.renderOrder = 10;
+      this.handleGroup.add(halo, core);
+      this.handleMeshes.set(h.id, { core, halo });
+    }
+  }
+
+  /** Places handles from the model and the camera (the radius handle sits on the outline). */
+  private layoutHandles(): void {
+    if (!this.model) return;
+    const right = this.cameraAxes().right;
+    this.handles = handlesFor(this.model, this.bounds, right);
+    const camPos = this.camera.position;
+    const wpp = (2 * Math.tan(((FOV / 2) * Math.PI) / 180)) / this.height;
+    this.handleLabels = [];
+    for (const h of this.handles) {
+      const m = this.handleMeshes.get(h.id);
+      if (!m) continue;
+      const active = h.id === this.selected || h.id === this.hovered;
+      const dist = camPos.distanceTo(new Vector3(h.point.x, h.point.y, h.point.z));
+      const r = (active ? 9 : 7) * wpp * dist;
+      m.core.position.set(h.point.x, h.point.y, h.point.z);
+      m.halo.position.copy(m.core.position);
+      m.core.scale.setScalar(r);
+      m.halo.scale.setScalar(r * (active ? 1.55 : 1.35));
+      m.halo.material = this.mat('overlay', active ? TERM_COLOURS.O : PAGE_BACKGROUND);
+      this.handleLabels.push({
+        text: h.label,
+        anchor: h.point,
+        colour: TERM_COLOURS[h.term],
+        cls: 'handle',
+      });
+    }
+  }
+}
+
+/** Grid lines over the square [-1, 1]², n cells a side, in the z = 0 plane. */
+function gridGeometry(n: number): BufferGeometry {
+  const pos: number[] = [];
+  for (let i = 0; i <= n; i++) {
+    const u = -1 + (2 * i) / n;
+    pos.push(u, -1, 0, u, 1, 0, -1, u, 0, 1, u, 0);
+  }
+  const g = new BufferGeometry();
+  g.setAttribute('position', new Float32BufferAttribute(pos, 3));
+  return g;
+}
+
+/** Unit-sphere guide lines: the equator, two meridians and two latitudes, as line segments. */
+function sphereWireGeometry(): BufferGeometry {
+  const pos: number[] = [];
+  const seg = 64;
+  const circle = (f: (a: number) => [number, number, number]): void => {
+    for (let i = 0; i < seg; i++) {
+      const a0 = (i / seg) * 2 * Math.PI;
+      const a1 = ((i + 1) / seg) * 2 * Math.PI;
+      pos.push(...f(a0), ...f(a1));
+    }
+  };
+  circle((a) => [Math.cos(a), 0, Math.sin(a)]);
+  circle((a) => [Math.cos(a), Math.sin(a), 0]);
+  circle((a) => [0, Math.sin(a), Math.cos(a)]);
+  for (const y of [-0.6, 0.6]) {
+    const rr = Math.sqrt(1 - y * y);
+    circle((a) => [rr * Math.cos(a), y, rr * Math.sin(a)]);
+  }
+  const g = new BufferGeometry();
+  g.setAttribute('position', new Float32BufferAttribute(pos, 3));
+  return g;
+}
