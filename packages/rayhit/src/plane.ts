@@ -1,5 +1,7 @@
 import { miss } from './miss.js';
-import { fround3 } from './vec3.js';
+import { fround3, isVec3Like } from './vec3.js';
+
+const INVALID = 6;
 import { solvePlane } from './kernel/plane.js';
 import { solvePlaneF32 } from './kernel/plane.f32.js';
 import { newPlaneSolution, type PlaneSolution } from './kernel/solution.js';
@@ -20,7 +22,9 @@ export function solveRayPlane(
   const n = plane?.normal;
   const tMin = range?.tMin ?? 0;
   const tMax = range?.tMax ?? Infinity;
-  if (precision === 'f32') {
+  if (!isVec3Like(o) || !isVec3Like(d) || !isVec3Like(p) || !isVec3Like(n)) {
+    solvePlane(NaN, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, out); // the kernel's own invalid-input answer
+  } else if (precision === 'f32') {
     const f = Math.fround;
     solvePlaneF32(
       f(o?.x),
@@ -85,6 +89,7 @@ export function intersectRayPlane(ray: Ray, plane: Plane, range?: Range): Inters
   const d = ray?.direction;
   const p = plane?.point;
   const n = plane?.normal;
+  if (!isVec3Like(o) || !isVec3Like(d) || !isVec3Like(p) || !isVec3Like(n)) return miss(INVALID);
   const s = newPlaneSolution();
   solvePlane(
     o?.x,

@@ -1,5 +1,7 @@
 import { miss } from './miss.js';
-import { fround3 } from './vec3.js';
+import { fround3, isVec3Like } from './vec3.js';
+
+const INVALID = 6;
 import { solveSphere } from './kernel/sphere.js';
 import { solveSphereF32 } from './kernel/sphere.f32.js';
 import { newSphereSolution, type SphereSolution } from './kernel/solution.js';
@@ -19,7 +21,9 @@ export function solveRaySphere(
   const c = sphere?.center;
   const tMin = range?.tMin ?? 0;
   const tMax = range?.tMax ?? Infinity;
-  if (precision === 'f32') {
+  if (!isVec3Like(o) || !isVec3Like(d) || !isVec3Like(c) || typeof sphere.radius !== 'number') {
+    solveSphere(NaN, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, out); // the kernel's own invalid-input answer
+  } else if (precision === 'f32') {
     const f = Math.fround;
     solveSphereF32(
       f(o?.x),
@@ -78,6 +82,9 @@ export function intersectRaySphere(ray: Ray, sphere: Sphere, range?: Range): Int
   const o = ray?.origin;
   const d = ray?.direction;
   const c = sphere?.center;
+  if (!isVec3Like(o) || !isVec3Like(d) || !isVec3Like(c) || typeof sphere.radius !== 'number') {
+    return miss(INVALID);
+  }
   const s = newSphereSolution();
   solveSphere(
     o?.x,

@@ -47,6 +47,17 @@ export function at(origin: Vec3, direction: Vec3, t: number): Vec3 {
   };
 }
 
+/** A non-null object whose x, y, z are numbers (any value, NaN included). */
+export function isVec3Like(a: unknown): a is Vec3 {
+  return (
+    typeof a === 'object' &&
+    a !== null &&
+    typeof (a as Vec3).x === 'number' &&
+    typeof (a as Vec3).y === 'number' &&
+    typeof (a as Vec3).z === 'number'
+  );
+}
+
 export function isFiniteVec3(a: Vec3): boolean {
   return Number.isFinite(a.x) && Number.isFinite(a.y) && Number.isFinite(a.z);
 }

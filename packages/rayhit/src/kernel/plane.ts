@@ -160,7 +160,7 @@ function planeT(
   } else if (t > tMax) {
     out.code = BEYOND;
   } else {
-    out.t = t;
+    out.t = t + 0; // + 0 turns −0 (origin on the plane) into 0
     out.code = HIT;
   }
 }

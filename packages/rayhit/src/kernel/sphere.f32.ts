@@ -89,8 +89,8 @@ export function solveSphereF32(
     t0 = qa < cq ? qa : cq;
     t1 = qa < cq ? cq : qa;
   }
-  out.t0 = t0;
-  out.t1 = t1;
+  out.t0 = Math.fround(t0 + 0); // + 0 turns a −0 root (c = 0) into 0
+  out.t1 = Math.fround(t1 + 0);
   let t;
   if (t0 >= tMin && t0 <= tMax) {
     t = t0;
@@ -114,7 +114,7 @@ export function solveSphereF32(
   out.nx = Math.fround(px / len);
   out.ny = Math.fround(py / len);
   out.nz = Math.fround(pz / len);
-  out.t = t;
+  out.t = Math.fround(t + 0);
   out.code = HIT;
 }
 /**

@@ -75,8 +75,8 @@ export function solveSphere(
     t0 = qa < cq ? qa : cq;
     t1 = qa < cq ? cq : qa;
   }
-  out.t0 = t0;
-  out.t1 = t1;
+  out.t0 = t0 + 0; // + 0 turns a −0 root (c = 0) into 0
+  out.t1 = t1 + 0;
   let t;
   if (t0 >= tMin && t0 <= tMax) {
     t = t0;
@@ -96,7 +96,7 @@ export function solveSphere(
   out.nx = px / len;
   out.ny = py / len;
   out.nz = pz / len;
-  out.t = t;
+  out.t = t + 0;
   out.code = HIT;
 }
 
