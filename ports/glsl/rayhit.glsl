@@ -13,10 +13,10 @@
 // return false, and comparisons with NaN may be folded away), so finiteness is decided on the
 // IEEE bit pattern with floatBitsToUint, which the compiler cannot reorder or fold.
 //
-// Scale: every kernel first scales its vectors by exact powers of two (built from exponent
-// bits, since GLSL ES 3.00 has no ldexp and exp2 is not required to be exact), so squares and
-// dot products neither overflow nor underflow for any finite float32 input; in the usual range
-// the scaling changes no bit of the result.
+// Scale: where a magnitude is outside [2^-30, 2^30], a kernel first scales its vectors by
+// exact powers of two (built from exponent bits, since GLSL ES 3.00 has no ldexp and exp2 is
+// not required to be exact), so squares and dot products neither overflow nor underflow for
+// any finite float32 input. The scaling is exact, so it changes no bit where it is skipped.
 
 // Reason codes, in the order of vectors/README.md (0 is a hit).
 const int RAYHIT_HIT = 0;
@@ -76,6 +76,13 @@ float rayhitPow2(int k) {
   return uintBitsToFloat(uint(k1 + 127) << 23) * uintBitsToFloat(uint(k2 + 127) << 23);
 }
 
+// Whether a magnitude m > 0 is outside [2^-30, 2^30], where products of up to four such
+// numbers could leave the float range; inside it the kernels skip the (exact) scaling, which
+// would not change a bit of the result.
+bool rayhitNeedsScale(float m) {
+  return m > 1073741824.0 || m < 9.313225746154785e-10;
+}
+
 float rayhitMaxAbs(vec3 v) {
   vec3 a = abs(v);
   return max(a.x, max(a.y, a.z));
@@ -104,19 +111,26 @@ RayHit rayhitIntersectPlane(vec3 o, vec3 d, vec3 p0, vec3 n, float tMin, float t
   if (dMax == 0.0 || nMax == 0.0) return rayhitMiss(RAYHIT_INVALID_INPUT);
   vec3 w = p0 - o;
   if (!rayhitIsFinite3(w)) return rayhitMiss(RAYHIT_INVALID_INPUT);
-  // Exact power-of-two scales bring d, n and w to magnitude ~1 before the dot products
-  // (w = 0, the origin at P0, gives exponent -127 and numer = 0, as it should).
-  int ed = rayhitExponent(dMax);
-  int en = rayhitExponent(nMax);
-  int ew = rayhitExponent(rayhitMaxAbs(w));
-  vec3 ds = d * rayhitPow2(-ed);
-  vec3 ns = n * rayhitPow2(-en);
-  vec3 ws = w * rayhitPow2(-ew);
+  // Exact power-of-two scales bring d, n and w to magnitude ~1 before the dot products when
+  // any of them is outside [2^-30, 2^30] (w = 0, the origin at P0, needs none: numer = 0).
+  float wMax = rayhitMaxAbs(w);
+  int ed = 0;
+  int ew = 0;
+  vec3 ds = d;
+  vec3 ns = n;
+  vec3 ws = w;
+  if (rayhitNeedsScale(dMax) || rayhitNeedsScale(nMax) || (wMax != 0.0 && rayhitNeedsScale(wMax))) {
+    ed = rayhitExponent(dMax);
+    ew = wMax == 0.0 ? 0 : rayhitExponent(wMax);
+    ds = d * rayhitPow2(-ed);
+    ns = n * rayhitPow2(-rayhitExponent(nMax));
+    ws = w * rayhitPow2(-ew);
+  }
   float denom = dot(ns, ds);
   float numer = dot(ns, ws);
   if (denom == 0.0) return rayhitMiss(numer == 0.0 ? RAYHIT_IN_PLANE : RAYHIT_PARALLEL);
   // t = (numer · 2^ew) / (denom · 2^ed); the quotient of the scaled values is ~1-sized.
-  float t = (numer / denom) * rayhitPow2(ew - ed);
+  float t = ew == ed ? numer / denom : (numer / denom) * rayhitPow2(ew - ed);
   if (!rayhitIsFinite(t)) return rayhitMiss(RAYHIT_PARALLEL);
   if (t < tMin) return rayhitMiss(RAYHIT_BEHIND);
   if (t > tMax) return rayhitMiss(RAYHIT_BEYOND);
@@ -150,15 +164,20 @@ RayhitSphereScaled rayhitScaleSphere(vec3 o, vec3 d, vec3 c, float r, float tMin
   if (dMax == 0.0) return s;
   vec3 l = o - c;
   if (!rayhitIsFinite3(l)) return s;
-  // One scale for L and r (they share units), another for D; t = ts · 2^(eL − eD).
-  int eL = rayhitExponent(max(rayhitMaxAbs(l), r));
-  int eD = rayhitExponent(dMax);
-  float sL = rayhitPow2(-eL);
   s.ok = true;
-  s.l = l * sL;
-  s.r = r * sL;
-  s.d = d * rayhitPow2(-eD);
-  s.back = rayhitPow2(eL - eD);
+  s.l = l;
+  s.r = r;
+  s.d = d;
+  float mL = max(rayhitMaxAbs(l), r);
+  if (rayhitNeedsScale(mL) || rayhitNeedsScale(dMax)) {
+    // One scale for L and r (they share units), another for D; t = ts · 2^(eL − eD).
+    int eL = rayhitExponent(mL);
+    int eD = rayhitExponent(dMax);
+    s.l = l * rayhitPow2(-eL);
+    s.r = r * rayhitPow2(-eL);
+    s.d = d * rayhitPow2(-eD);
+    s.back = rayhitPow2(eL - eD);
+  }
   return s;
 }
 
@@ -169,11 +188,15 @@ RayHit rayhitSphereResult(RayhitSphereScaled s, vec2 pick, vec3 d) {
   return rayhitHit(pick.x, normalize(s.l + ts * s.d), d);
 }
 
-// The roots in t units, ordered. Beyond float range a root is ±Infinity, which orders and
-// compares correctly against the range and is never returned as a hit (tMax finite or the
-// check below).
+// The roots in t units (t = ts · back, exact unless it leaves the float range, where a root
+// becomes ±Infinity: it still orders and compares correctly, and is never returned as a hit).
 vec2 rayhitBackRoots(float ts0, float ts1, float back) {
   return vec2(ts0 * back, ts1 * back);
+}
+
+// A root that overflowed while unscaling is no representable hit: past the range or before it.
+int rayhitOverflowReason(float t) {
+  return t > 0.0 ? RAYHIT_BEYOND : RAYHIT_BEHIND;
 }
 
 RayHit rayhitIntersectSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
@@ -202,7 +225,7 @@ RayHit rayhitIntersectSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float 
   }
   vec2 roots = rayhitBackRoots(ts0, ts1, s.back);
   vec2 pick = rayhitChooseRoot(roots.x, roots.y, tMin, tMax);
-  if (pick.y == 0.0 && !rayhitIsFinite(pick.x)) return rayhitMiss(RAYHIT_BEYOND);
+  if (pick.y == 0.0 && !rayhitIsFinite(pick.x)) return rayhitMiss(rayhitOverflowReason(pick.x));
   return rayhitSphereResult(s, pick, d);
 }
 
@@ -221,7 +244,7 @@ RayHit rayhitIntersectSphereTextbook(vec3 o, vec3 d, vec3 c, float r, float tMin
   float sqrtDisc = sqrt(disc);
   vec2 roots = rayhitBackRoots((-b - sqrtDisc) / (2.0 * a), (-b + sqrtDisc) / (2.0 * a), s.back);
   vec2 pick = rayhitChooseRoot(roots.x, roots.y, tMin, tMax);
-  if (pick.y == 0.0 && !rayhitIsFinite(pick.x)) return rayhitMiss(RAYHIT_BEYOND);
+  if (pick.y == 0.0 && !rayhitIsFinite(pick.x)) return rayhitMiss(rayhitOverflowReason(pick.x));
   return rayhitSphereResult(s, pick, d);
 }
 

@@ -1,0 +1,69 @@
+<!--
+  Section "From formulas to pixels": one primary ray per pixel, the two kernels from the
+  sections above, and an image. Hosts the live preview; a picked pixel becomes the ray.
+-->
+<script lang="ts">
+  import { store } from '../state/store.svelte';
+  import Preview from '../views/Preview.svelte';
+  import { DEFAULT_OPTIONS, type PreviewOptions } from '../views/preview/frame';
+  import { SPAWN_ULPS } from '../views/preview/shading';
+  import type { HandlePath, V3 } from '../views/types';
+
+  let ellipsoid = $state(false);
+  let naiveShadow = $state(false);
+  let refused: string | null = $state(null);
+
+  const options: PreviewOptions = $derived({
+    ...DEFAULT_OPTIONS,
+    shape: ellipsoid ? 'ellipsoid' : 'sphere',
+    naiveShadow,
+  });
+
+  function propose(path: HandlePath, value: V3 | number): void {
+    refused = store.set(path, value);
+  }
+</script>
+
+<section id="pixels" aria-labelledby="pixels-title">
+  <h2 id="pixels-title">From formulas to pixels</h2>
+  <p>
+    An image is one question per pixel: which surface does the ray through this pixel meet first?
+    The camera sits at a point E; for the pixel whose centre is (x, y) it builds the direction D =
+    base + x·Δx + y·Δy, so R(t) = E + tD is a ray exactly like the one above. The shader below asks
+    the plane and the sphere with the same two kernels this page derived —
+    <code>ports/glsl/rayhit.glsl</code>, the very file the GLSL tests run — keeps the smaller t, and
+    shades the hit with Lambert's cosine law.
+  </p>
+  <p>
+    A second ray from the hit point towards the light decides the shadow. Started at t = 0 it may
+    hit the surface it leaves, because the hit point is rounded and sits a hair below the surface
+    half the time: shadow acne. The preview starts it at tMin = {SPAWN_ULPS}·2⁻²⁴·(‖E‖∞ + t‖D‖∞), a
+    few hundred float32 ulps of the hit point's own size, which scales with the scene instead of a
+    fixed 0.001.
+  </p>
+  <div class="controls">
+    <label><input type="checkbox" bind:checked={naiveShadow} /> naive shadow rays (tMin = 0)</label>
+    <label>
+      <input type="checkbox" bind:checked={ellipsoid} /> the ellipsoid: unit sphere under M
+    </label>
+  </div>
+  <Preview scene={store.current} {propose} {options} />
+  {#if refused}<p class="refused" role="alert">{refused}</p>{/if}
+  <p>
+    Click any pixel, or focus the image, move with the arrow keys (Shift for bigger steps) and press
+    Enter: that pixel's primary ray becomes the ray of every derivation on this page, so you can
+    follow the shader's arithmetic for it step by step. The ring marks the pixel.
+  </p>
+</section>
+
+<style>
+  .controls {
+    display: flex;
+    flex-wrap: wrap;
+    gap: 0.5rem 1.5rem;
+    margin: 0.5rem 0;
+  }
+  .refused {
+    color: #b0002a;
+  }
+</style>

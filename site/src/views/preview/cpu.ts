@@ -1,0 +1,279 @@
+// The CPU path: the same picture as the shader, traced with the library — primary rays through
+// its batch kernels (intersectSphereBatch / intersectPlaneBatch), shadow rays through the same
+// kernels one at a time (each shadow ray has its own tMin, which a batch's single range cannot
+// carry). Pure: runs in a Web Worker (worker.ts) and in tests alike.
+import {
+  intersectPlaneBatch,
+  intersectSphereBatch,
+  newPlaneSolution,
+  newSphereSolution,
+  REASON_CODE,
+  solvePlane,
+  solveSphere,
+  type BatchOutput,
+  type RayBatch,
+} from 'rayhit';
+import type { Frame } from './frame';
+import {
+  AMBIENT,
+  PRIM_NONE,
+  PRIM_PLANE,
+  PRIM_SPHERE,
+  SPAWN_REL,
+  SPHERE_ALBEDO,
+  planeAlbedo,
+  sky,
+} from './shading';
+
+/** Rows [y0, y1) of the image (GL order, row 0 at the bottom), every pixel filled. */
+export interface Band {
+  readonly y0: number;
+  readonly y1: number;
+  readonly step: number;
+  /** RGBA8 per pixel, GL row order within the band. */
+  readonly rgba: Uint8ClampedArray;
+  readonly t: Float32Array;
+  readonly prim: Uint8Array;
+  readonly shadowed: Uint8Array;
+}
+
+const HIT = REASON_CODE.hit;
+
+function batch(n: number): RayBatch & {
+  ox: Float64Array;
+  oy: Float64Array;
+  oz: Float64Array;
+  dx: Float64Array;
+  dy: Float64Array;
+  dz: Float64Array;
+} {
+  return {
+    ox: new Float64Array(n),
+    oy: new Float64Array(n),
+    oz: new Float64Array(n),
+    dx: new Float64Array(n),
+    dy: new Float64Array(n),
+    dz: new Float64Array(n),
+  };
+}
+
+function output(n: number): Required<BatchOutput> & {
+  t: Float64Array;
+  nx: Float64Array;
+  ny: Float64Array;
+  nz: Float64Array;
+} {
+  return {
+    t: new Float64Array(n),
+    reason: new Uint8Array(n),
+    nx: new Float64Array(n),
+    ny: new Float64Array(n),
+    nz: new Float64Array(n),
+  };
+}
+
+/** M⁻¹ applied to rays i…: origins as points, directions as vectors (no renormalisation). */
+function toObject(m: readonly number[], from: RayBatch, to: ReturnType<typeof batch>): void {
+  const g = (k: number): number => m[k] as number;
+  for (let i = 0; i < from.ox.length; i++) {
+    const ox = from.ox[i] as number;
+    const oy = from.oy[i] as number;
+    const oz = from.oz[i] as number;
+    const dx = from.dx[i] as number;
+    const dy = from.dy[i] as number;
+    const dz = from.dz[i] as number;
+    to.ox[i] = g(0) * ox + g(4) * oy + g(8) * oz + g(12);
+    to.oy[i] = g(1) * ox + g(5) * oy + g(9) * oz + g(13);
+    to.oz[i] = g(2) * ox + g(6) * oy + g(10) * oz + g(14);
+    to.dx[i] = g(0) * dx + g(4) * dy + g(8) * dz;
+    to.dy[i] = g(1) * dx + g(5) * dy + g(9) * dz;
+    to.dz[i] = g(2) * dx + g(6) * dy + g(10) * dz;
+  }
+}
+
+/**
+ * Whether the shadow ray from p towards the light hits anything in [tMin, +∞): the sphere (or
+ * the ellipsoid, in object space) and the plane, through the library's kernels.
+ */
+function occluded(
+  f: Frame,
+  px: number,
+  py: number,
+  pz: number,
+  tMin: number,
+  sSol: ReturnType<typeof newSphereSolution>,
+  pSol: ReturnType<typeof newPlaneSolution>,
+): boolean {
+  const L = f.light;
+  if (f.shape === 1) {
+    const m = f.worldToObject;
+    const g = (k: number): number => m[k] as number;
+    solveSphere(
+      g(0) * px + g(4) * py + g(8) * pz + g(12),
+      g(1) * px + g(5) * py + g(9) * pz + g(13),
+      g(2) * px + g(6) * py + g(10) * pz + g(14),
+      g(0) * L.x + g(4) * L.y + g(8) * L.z,
+      g(1) * L.x + g(5) * L.y + g(9) * L.z,
+      g(2) * L.x + g(6) * L.y + g(10) * L.z,
+      0,
+      0,
+      0,
+      1,
+      tMin,
+      Infinity,
+      sSol,
+    );
+  } else {
+    const c = f.center;
+    solveSphere(px, py, pz, L.x, L.y, L.z, c.x, c.y, c.z, f.radius, tMin, Infinity, sSol);
+  }
+  if (sSol.code === HIT) return true;
+  if (!f.plane) return false;
+  const { point: q, normal: n } = f.plane;
+  solvePlane(px, py, pz, L.x, L.y, L.z, q.x, q.y, q.z, n.x, n.y, n.z, tMin, Infinity, pSol);
+  return pSol.code === HIT;
+}
+
+/**
+ * Traces rows [y0, y1) with one sample per step × step block (its lower-left pixel), the block
+ * filled with that sample: step 8 is the coarse first pass, step 1 the full image.
+ */
+export function renderBand(f: Frame, y0: number, y1: number, step: number): Band {
+  const { width } = f.basis;
+  if (!(Number.isInteger(step) && step >= 1))
+    throw new RangeError(`renderBand: step ${step} must be an integer ≥ 1`);
+  if (!(
+    Number.isInteger(y0) &&
+    Number.isInteger(y1) &&
+    0 <= y0 &&
+    y0 <= y1 &&
+    y1 <= f.basis.height
+  )) {
+    throw new RangeError(`renderBand: rows [${y0}, ${y1}) are not inside the image`);
+  }
+  const cols = Math.ceil(width / step);
+  const rows = Math.ceil((y1 - y0) / step);
+  const n = cols * rows;
+  const { eye, base, dx: ex, dy: ey } = f.basis;
+  const rays = batch(n);
+  for (let j = 0; j < rows; j++) {
+    const y = y0 + j * step + 0.5;
+    for (let i = 0; i < cols; i++) {
+      const x = i * step + 0.5;
+      const k = j * cols + i;
+      rays.ox[k] = eye.x;
+      rays.oy[k] = eye.y;
+      rays.oz[k] = eye.z;
+      // The same expression as camera.ts pixelRay and the shader: base + x·dx + y·dy.
+      rays.dx[k] = base.x + x * ex.x + y * ey.x;
+      rays.dy[k] = base.y + x * ex.y + y * ey.y;
+      rays.dz[k] = base.z + x * ex.z + y * ey.z;
+    }
+  }
+  const range = { tMin: 0, tMax: Infinity };
+  const sph = output(n);
+  if (f.shape === 1) {
+    const obj = batch(n);
+    toObject(f.worldToObject, rays, obj);
+    intersectSphereBatch(obj, { center: { x: 0, y: 0, z: 0 }, radius: 1 }, range, sph);
+    // Object-space normals back to world space with (M⁻¹)ᵀ, normalised.
+    const m = f.worldToObject;
+    const g = (k: number): number => m[k] as number;
+    for (let k = 0; k < n; k++) {
+      if (sph.reason[k] !== HIT) continue;
+      const ax = sph.nx[k] as number;
+      const ay = sph.ny[k] as number;
+      const az = sph.nz[k] as number;
+      const wx = g(0) * ax + g(1) * ay + g(2) * az;
+      const wy = g(4) * ax + g(5) * ay + g(6) * az;
+      const wz = g(8) * ax + g(9) * ay + g(10) * az;
+      const len = Math.hypot(wx, wy, wz);
+      sph.nx[k] = wx / len;
+      sph.ny[k] = wy / len;
+      sph.nz[k] = wz / len;
+    }
+  } else {
+    intersectSphereBatch(rays, { center: f.center, radius: f.radius }, range, sph);
+  }
+  const pla = output(n);
+  if (f.plane) intersectPlaneBatch(rays, f.plane, range, pla);
+  else pla.reason.fill(REASON_CODE.parallel);
+
+  const bandRows = y1 - y0;
+  const rgba = new Uint8ClampedArray(width * bandRows * 4);
+  const tOut = new Float32Array(width * bandRows);
+  const primOut = new Uint8Array(width * bandRows);
+  const shadowOut = new Uint8Array(width * bandRows);
+  const sSol = newSphereSolution();
+  const pSol = newPlaneSolution();
+  const L = f.light;
+  const lMax = Math.max(Math.abs(L.x), Math.abs(L.y), Math.abs(L.z));
+  const pixelSize = Math.hypot(ex.x, ex.y, ex.z);
+  const oMax = Math.max(Math.abs(eye.x), Math.abs(eye.y), Math.abs(eye.z));
+
+  for (let j = 0; j < rows; j++) {
+    for (let i = 0; i < cols; i++) {
+      const k = j * cols + i;
+      const dx = rays.dx[k] as number;
+      const dy = rays.dy[k] as number;
+      const dz = rays.dz[k] as number;
+      const sHit = sph.reason[k] === HIT;
+      const pHit = pla.reason[k] === HIT;
+      let prim = PRIM_NONE;
+      let t = 0;
+      let shadowed = false;
+      let r: number;
+      let g: number;
+      let b: number;
+      if (sHit && (!pHit || (sph.t[k] as number) <= (pla.t[k] as number))) prim = PRIM_SPHERE;
+      else if (pHit) prim = PRIM_PLANE;
+      if (prim === PRIM_NONE) {
+        [r, g, b] = sky(dx, dy, dz);
+      } else {
+        const hit = prim === PRIM_SPHERE ? sph : pla;
+        t = hit.t[k] as number;
+        let nx = hit.nx[k] as number;
+        let ny = hit.ny[k] as number;
+        let nz = hit.nz[k] as number;
+        // Shade the side the camera sees (frontFace = d·n < 0).
+        if (dx * nx + dy * ny + dz * nz >= 0) {
+          nx = -nx;
+          ny = -ny;
+          nz = -nz;
+        }
+        const px = eye.x + t * dx;
+        const py = eye.y + t * dy;
+        const pz = eye.z + t * dz;
+        const nDotL = nx * L.x + ny * L.y + nz * L.z;
+        const lit = nDotL > 0;
+        if (lit && f.shadows) {
+          const s = oMax + t * Math.max(Math.abs(dx), Math.abs(dy), Math.abs(dz));
+          const tMin = f.naiveShadow ? 0 : (SPAWN_REL * s) / lMax;
+          shadowed = occluded(f, px, py, pz, tMin, sSol, pSol);
+        }
+        const albedo =
+          prim === PRIM_SPHERE ? SPHERE_ALBEDO : planeAlbedo(px, py, pz, t * pixelSize);
+        const kd = AMBIENT + (1 - AMBIENT) * (lit && !shadowed ? nDotL : 0);
+        r = albedo[0] * kd;
+        g = albedo[1] * kd;
+        b = albedo[2] * kd;
+      }
+      // Fill the block this sample stands for.
+      const bx1 = Math.min(width, i * step + step);
+      const by1 = Math.min(bandRows, j * step + step);
+      for (let yy = j * step; yy < by1; yy++) {
+        for (let xx = i * step; xx < bx1; xx++) {
+          const o = yy * width + xx;
+          tOut[o] = t;
+          primOut[o] = prim;
+          shadowOut[o] = shadowed ? 1 : 0;
+          rgba[o * 4] = r * 255;
+          rgba[o * 4 + 1] = g * 255;
+          rgba[o * 4 + 2] = b * 255;
+          rgba[o * 4 + 3] = 255;
+        }
+      }
+    }
+  }
+  return { y0, y1, step, rgba, t: tOut, prim: primOut, shadowed: shadowOut };
+}

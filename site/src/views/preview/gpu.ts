@@ -1,0 +1,207 @@
+// The WebGL2 path: one full-screen pass per image, drawn on demand. The colour program draws to
+// the canvas; the data program (same tracer, integer output) fills an RGBA32UI target that is
+// read back for the precision counts and the tests.
+import type { Frame } from './frame';
+import { fragmentSource, programKeyString, VERTEX_SOURCE, type ProgramKey } from './shader';
+
+/** Per pixel, GL row order (row 0 at the bottom): t (0 on a miss), primitive id, shadow flag. */
+export interface DataImage {
+  readonly width: number;
+  readonly height: number;
+  readonly t: Float32Array;
+  readonly prim: Uint8Array;
+  readonly shadowed: Uint8Array;
+}
+
+interface Program {
+  readonly program: WebGLProgram;
+  readonly uniforms: ReadonlyMap<string, WebGLUniformLocation>;
+}
+
+const UNIFORMS = [
+  'uEye',
+  'uBase',
+  'uDx',
+  'uDy',
+  'uCenter',
+  'uRadius',
+  'uWorldToObject',
+  'uPlanePoint',
+  'uPlaneNormal',
+  'uLight',
+] as const;
+
+function keyOf(f: Frame, kind: 'colour' | 'data'): ProgramKey {
+  return {
+    kind,
+    shape: f.shape,
+    variant: f.variant,
+    plane: f.plane !== null,
+    shadows: f.shadows,
+    naiveShadow: f.naiveShadow,
+  };
+}
+
+function compile(gl: WebGL2RenderingContext, type: number, source: string): WebGLShader {
+  const shader = gl.createShader(type);
+  if (!shader) throw new Error('WebGL2: createShader failed (context lost?)');
+  gl.shaderSource(shader, source);
+  gl.compileShader(shader);
+  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS) && !gl.isContextLost()) {
+    throw new Error(`WebGL2: shader does not compile: ${gl.getShaderInfoLog(shader) ?? ''}`);
+  }
+  return shader;
+}
+
+function link(gl: WebGL2RenderingContext, fragment: string): Program {
+  const program = gl.createProgram();
+  if (!program) throw new Error('WebGL2: createProgram failed (context lost?)');
+  const vs = compile(gl, gl.VERTEX_SHADER, VERTEX_SOURCE);
+  const fs = compile(gl, gl.FRAGMENT_SHADER, fragment);
+  gl.attachShader(program, vs);
+  gl.attachShader(program, fs);
+  gl.linkProgram(program);
+  if (!gl.getProgramParameter(program, gl.LINK_STATUS) && !gl.isContextLost()) {
+    throw new Error(`WebGL2: program does not link: ${gl.getProgramInfoLog(program) ?? ''}`);
+  }
+  gl.deleteShader(vs);
+  gl.deleteShader(fs);
+  const uniforms = new Map<string, WebGLUniformLocation>();
+  for (const name of UNIFORMS) {
+    const loc = gl.getUniformLocation(program, name);
+    if (loc) uniforms.set(name, loc);
+  }
+  return { program, uniforms };
+}
+
+/** Creates a WebGL2 context on the canvas, or null where WebGL2 is unavailable. */
+export function createContext(canvas: HTMLCanvasElement): WebGL2RenderingContext | null {
+  try {
+    return canvas.getContext('webgl2', {
+      antialias: false,
+      depth: false,
+      stencil: false,
+      alpha: false,
+      premultipliedAlpha: false,
+      preserveDrawingBuffer: false,
+      powerPreference: 'low-power',
+    });
+  } catch {
+    return null;
+  }
+}
+
+export class GpuRenderer {
+  readonly gl: WebGL2RenderingContext;
+  #programs = new Map<string, Program>();
+  #vao: WebGLVertexArrayObject | null;
+
+  /**
+   * Compiles the default program at once, so a driver that cannot compile the kernels is
+   * found here (the constructor throws with its log) rather than at the first frame.
+   */
+  constructor(gl: WebGL2RenderingContext, first?: Frame) {
+    this.gl = gl;
+    this.#vao = gl.createVertexArray();
+    this.#program(
+      first
+        ? keyOf(first, 'colour')
+        : { kind: 'colour', shape: 0, variant: 0, plane: true, shadows: true, naiveShadow: false },
+    );
+  }
+
+  /** The program for a set of options, compiled on first use and kept. */
+  #program(k: ProgramKey): Program {
+    const key = programKeyString(k);
+    let p = this.#programs.get(key);
+    if (!p) {
+      p = link(this.gl, fragmentSource(k));
+      this.#programs.set(key, p);
+    }
+    return p;
+  }
+
+  #setUniforms(p: Program, f: Frame): void {
+    const gl = this.gl;
+    const u = (name: (typeof UNIFORMS)[number]): WebGLUniformLocation | null =>
+      p.uniforms.get(name) ?? null;
+    const b = f.basis;
+    gl.uniform3f(u('uEye'), b.eye.x, b.eye.y, b.eye.z);
+    gl.uniform3f(u('uBase'), b.base.x, b.base.y, b.base.z);
+    gl.uniform3f(u('uDx'), b.dx.x, b.dx.y, b.dx.z);
+    gl.uniform3f(u('uDy'), b.dy.x, b.dy.y, b.dy.z);
+    gl.uniform3f(u('uCenter'), f.center.x, f.center.y, f.center.z);
+    gl.uniform1f(u('uRadius'), f.radius);
+    gl.uniformMatrix4fv(u('uWorldToObject'), false, new Float32Array(f.worldToObject));
+    const pl = f.plane ?? { point: { x: 0, y: 0, z: 0 }, normal: { x: 0, y: 1, z: 0 } };
+    gl.uniform3f(u('uPlanePoint'), pl.point.x, pl.point.y, pl.point.z);
+    gl.uniform3f(u('uPlaneNormal'), pl.normal.x, pl.normal.y, pl.normal.z);
+    gl.uniform3f(u('uLight'), f.light.x, f.light.y, f.light.z);
+  }
+
+  #draw(p: Program, f: Frame): void {
+    const gl = this.gl;
+    gl.viewport(0, 0, f.basis.width, f.basis.height);
+    gl.useProgram(p.program);
+    gl.bindVertexArray(this.#vao);
+    this.#setUniforms(p, f);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+  }
+
+  /** Draws the shaded image into the canvas's drawing buffer (sized by the caller). */
+  render(f: Frame): void {
+    this.gl.bindFramebuffer(this.gl.FRAMEBUFFER, null);
+    this.#draw(this.#program(keyOf(f, 'colour')), f);
+  }
+
+  /** Renders the shaded image and reads it back at once (RGBA8, GL row order). */
+  readColour(f: Frame): Uint8Array {
+    this.render(f);
+    const gl = this.gl;
+    const px = new Uint8Array(f.basis.width * f.basis.height * 4);
+    gl.readPixels(0, 0, f.basis.width, f.basis.height, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    return px;
+  }
+
+  /** Renders the data image (t, primitive, shadow) off screen and reads it back, bit exact. */
+  readData(f: Frame): DataImage {
+    const gl = this.gl;
+    const { width, height } = f.basis;
+    const tex = gl.createTexture();
+    const fb = gl.createFramebuffer();
+    try {
+      gl.bindTexture(gl.TEXTURE_2D, tex);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32UI, width, height);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
+      if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) {
+        throw new Error('WebGL2: the RGBA32UI data target is incomplete');
+      }
+      this.#draw(this.#program(keyOf(f, 'data')), f);
+      const raw = new Uint32Array(width * height * 4);
+      gl.readPixels(0, 0, width, height, gl.RGBA_INTEGER, gl.UNSIGNED_INT, raw);
+      const n = width * height;
+      const tBits = new Uint32Array(n);
+      const prim = new Uint8Array(n);
+      const shadowed = new Uint8Array(n);
+      for (let i = 0; i < n; i++) {
+        tBits[i] = raw[i * 4] as number;
+        prim[i] = raw[i * 4 + 1] as number;
+        shadowed[i] = raw[i * 4 + 2] as number;
+      }
+      return { width, height, t: new Float32Array(tBits.buffer), prim, shadowed };
+    } finally {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.deleteFramebuffer(fb);
+      gl.deleteTexture(tex);
+    }
+  }
+
+  dispose(): void {
+    const gl = this.gl;
+    if (gl.isContextLost()) return;
+    for (const p of this.#programs.values()) gl.deleteProgram(p.program);
+    this.#programs.clear();
+    gl.deleteVertexArray(this.#vao);
+  }
+}

@@ -1,0 +1,36 @@
+// A preview's read-only handle for the browser tests and the benchmark, kept on its DOM element
+// (no globals): which path is drawing, the frame, the data image, timings. It never changes
+// the scene except through `pick`, which is the same validated path as a click.
+import type { PixelRay } from './camera';
+import type { CpuImage } from './cpuRenderer';
+import type { Frame } from './frame';
+import type { DataImage } from './gpu';
+
+export interface PreviewProbe {
+  path(): string;
+  size(): { width: number; height: number; cssWidth: number; cssHeight: number; dpr: number };
+  frame(): Frame;
+  renders(): number;
+  /** performance.now() when the first image was drawn, or null. */
+  firstImageMs(): number | null;
+  readData(): Promise<DataImage & { path: string }>;
+  /** GPU path only: renders and reads back the shaded image (RGBA8, GL row order). */
+  readColour(): Uint8Array | null;
+  pixelRay(col: number, row: number): PixelRay;
+  pick(col: number, row: number): void;
+  /** GPU path only: draws n frames, each waited for; returns the total milliseconds. */
+  renderGpuFrames(n: number): number;
+  /** Renders the current frame on the CPU with n workers; resolves with the full-frame time. */
+  renderCpu(n: number): Promise<{ ms: number; coarseMs: number; image: CpuImage }>;
+}
+
+const KEY = 'rayhitProbe';
+
+export function attachProbe(el: HTMLElement, probe: PreviewProbe): () => void {
+  Object.defineProperty(el, KEY, { value: probe, configurable: true, enumerable: false });
+  el.dataset.probe = 'preview';
+  return () => {
+    delete (el as unknown as Record<string, unknown>)[KEY];
+    delete el.dataset.probe;
+  };
+}

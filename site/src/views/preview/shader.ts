@@ -1,0 +1,161 @@
+// The preview's shaders: a header, ports/glsl/rayhit.glsl itself (imported as text, so what the
+// GLSL tests run is what renders), the shading constants, and the per-pixel tracer.
+import rayhitGlsl from '../../../../ports/glsl/rayhit.glsl?raw';
+import { shadingGlsl } from './shading';
+
+export const VERTEX_SOURCE = `#version 300 es
+// One triangle that covers the viewport; no vertex buffers.
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+`;
+
+const TRACER = `
+uniform vec3 uEye;
+uniform vec3 uBase; // primary direction = uBase + x·uDx + y·uDy at gl_FragCoord (camera.ts)
+uniform vec3 uDx;
+uniform vec3 uDy;
+uniform vec3 uCenter;
+uniform float uRadius;
+uniform mat4 uWorldToObject; // SHAPE 1: the unit sphere placed by M, given M⁻¹
+uniform vec3 uPlanePoint;
+uniform vec3 uPlaneNormal;
+uniform vec3 uLight; // unit, towards the light
+// The options are compile-time constants (SHAPE, VARIANT, PLANE_ON, SHADOWS, NAIVE_SHADOW),
+// one program per combination: a software rasteriser runs both sides of a branch it cannot
+// prove uniform, so dead paths would cost as much as live ones.
+
+float rayhitInfinity() {
+  return uintBitsToFloat(0x7f800000u);
+}
+
+RayHit traceSphere(vec3 o, vec3 d, float tMin, float tMax) {
+#if SHAPE == 1
+  return rayhitIntersectTransformedSphere(o, d, uWorldToObject, tMin, tMax);
+#elif VARIANT == 1
+  return rayhitIntersectSphereTextbook(o, d, uCenter, uRadius, tMin, tMax);
+#else
+  return rayhitIntersectSphere(o, d, uCenter, uRadius, tMin, tMax);
+#endif
+}
+
+RayHit tracePlane(vec3 o, vec3 d, float tMin, float tMax) {
+#if PLANE_ON == 1
+  return rayhitIntersectPlane(o, d, uPlanePoint, uPlaneNormal, tMin, tMax);
+#else
+  return rayhitMiss(RAYHIT_PARALLEL);
+#endif
+}
+
+// The nearest primitive along the ray; on a tie the sphere wins (the CPU path does the same).
+int traceScene(vec3 o, vec3 d, float tMin, float tMax, out RayHit nearest) {
+  RayHit s = traceSphere(o, d, tMin, tMax);
+  RayHit p = tracePlane(o, d, tMin, tMax);
+  if (s.hit && (!p.hit || s.t <= p.t)) {
+    nearest = s;
+    return PRIM_SPHERE;
+  }
+  nearest = p;
+  return p.hit ? PRIM_PLANE : PRIM_NONE;
+}
+
+vec3 sky(vec3 d) {
+  float s = 0.5 + 0.5 * d.y / length(d);
+  return SKY_HORIZON + (SKY_ZENITH - SKY_HORIZON) * s;
+}
+
+struct Shaded {
+  vec3 colour;
+  int prim;
+  float t;
+  bool shadowed;
+};
+
+Shaded shadePixel(vec2 frag) {
+  vec3 o = uEye;
+  vec3 d = uBase + frag.x * uDx + frag.y * uDy;
+  RayHit h;
+  int prim = traceScene(o, d, 0.0, rayhitInfinity(), h);
+  if (prim == PRIM_NONE) return Shaded(sky(d), PRIM_NONE, 0.0, false);
+  vec3 p = o + h.t * d;
+  // Shade the side the camera sees.
+  vec3 n = h.frontFace ? h.normal : -h.normal;
+  float nDotL = dot(n, uLight);
+  bool lit = nDotL > 0.0;
+  bool shadowed = false;
+#if SHADOWS == 1
+  if (lit) {
+#if NAIVE_SHADOW == 1
+    float tMin = 0.0;
+#else
+    vec3 ao = abs(o);
+    vec3 ad = abs(d);
+    vec3 al = abs(uLight);
+    float s = max(ao.x, max(ao.y, ao.z)) + h.t * max(ad.x, max(ad.y, ad.z));
+    float tMin = SPAWN_REL * s / max(al.x, max(al.y, al.z));
+#endif
+    RayHit blocker;
+    shadowed = traceScene(p, uLight, tMin, rayhitInfinity(), blocker) != PRIM_NONE;
+  }
+#endif
+  vec3 albedo = SPHERE_ALBEDO;
+  if (prim == PRIM_PLANE) {
+    vec3 cell = floor(p);
+    vec3 c = mod(cell.x + cell.y + cell.z, 2.0) == 0.0 ? PLANE_LIGHT : PLANE_DARK;
+    float fade = clamp((h.t * length(uDx) - 0.15) / 0.35, 0.0, 1.0);
+    albedo = mix(c, PLANE_MEAN, fade);
+  }
+  float k = AMBIENT + (1.0 - AMBIENT) * ((lit && !shadowed) ? nDotL : 0.0);
+  return Shaded(albedo * k, prim, h.t, shadowed);
+}
+`;
+
+const COLOUR_MAIN = `
+out vec4 outColour;
+void main() {
+  Shaded s = shadePixel(gl_FragCoord.xy);
+  outColour = vec4(s.colour, 1.0);
+}
+`;
+
+// The data pass writes bits, not colours: t exactly, the primitive id and the shadow flag.
+const DATA_MAIN = `
+out uvec4 outData;
+void main() {
+  Shaded s = shadePixel(gl_FragCoord.xy);
+  outData = uvec4(floatBitsToUint(s.t), uint(s.prim), s.shadowed ? 1u : 0u, 0u);
+}
+`;
+
+const HEADER = `#version 300 es
+precision highp float;
+precision highp int;
+`;
+
+/** The compile-time options of one program (see TRACER). */
+export interface ProgramKey {
+  readonly kind: 'colour' | 'data';
+  readonly shape: 0 | 1;
+  readonly variant: 0 | 1;
+  readonly plane: boolean;
+  readonly shadows: boolean;
+  readonly naiveShadow: boolean;
+}
+
+export function programKeyString(k: ProgramKey): string {
+  return `${k.kind}:${k.shape}${k.variant}${+k.plane}${+k.shadows}${+k.naiveShadow}`;
+}
+
+/** The fragment source of one program: the colour image or the data image. */
+export function fragmentSource(k: ProgramKey): string {
+  const defines = [
+    `#define SHAPE ${k.shape}`,
+    `#define VARIANT ${k.variant}`,
+    `#define PLANE_ON ${+k.plane}`,
+    `#define SHADOWS ${+k.shadows}`,
+    `#define NAIVE_SHADOW ${+k.naiveShadow}`,
+  ].join('\n');
+  const main = k.kind === 'colour' ? COLOUR_MAIN : DATA_MAIN;
+  return [HEADER, defines, rayhitGlsl, shadingGlsl(), TRACER, main].join('\n');
+}

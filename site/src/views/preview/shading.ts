@@ -1,0 +1,95 @@
+// Shading shared by the shader (as uniforms and the constants below) and the CPU fallback, so
+// both paths draw the same picture: Lambert with an ambient term, a hard shadow, a 3D checker
+// on the plane, a vertical sky gradient.
+
+export type RGB = readonly [number, number, number];
+
+export const SPHERE_ALBEDO: RGB = [0.78, 0.25, 0.19];
+export const PLANE_LIGHT: RGB = [0.86, 0.86, 0.84];
+export const PLANE_DARK: RGB = [0.6, 0.62, 0.66];
+export const PLANE_MEAN: RGB = [
+  (PLANE_LIGHT[0] + PLANE_DARK[0]) / 2,
+  (PLANE_LIGHT[1] + PLANE_DARK[1]) / 2,
+  (PLANE_LIGHT[2] + PLANE_DARK[2]) / 2,
+];
+export const SKY_HORIZON: RGB = [0.95, 0.96, 0.98];
+export const SKY_ZENITH: RGB = [0.6, 0.73, 0.88];
+export const AMBIENT = 0.22;
+
+/** Primitive ids in the data image (GPU readback and CPU output alike). */
+export const PRIM_NONE = 0;
+export const PRIM_PLANE = 1;
+export const PRIM_SPHERE = 2;
+
+/**
+ * The shadow ray's tMin, the offset rule the README recommends for secondary rays: the spawn
+ * point P = O + tD carries float32 rounding of a few ulps of the magnitude of its terms,
+ * s = ‖O‖∞ + t‖D‖∞, so the ray starts SPAWN_ULPS · 2⁻²⁴ · s / ‖L‖∞ along its direction L — far
+ * enough that it cannot re-hit the surface it leaves, scale free (no fixed 0.001), and the
+ * same on the GPU (float32) and the CPU (float64, where it is generous).
+ */
+export const SPAWN_ULPS = 512;
+export const SPAWN_REL = SPAWN_ULPS * 2 ** -24;
+
+export function spawnTMin(originMax: number, t: number, dirMax: number, lightMax: number): number {
+  return (SPAWN_REL * (originMax + t * dirMax)) / lightMax;
+}
+
+/** The plane's checker: parity of the unit cell the point is in. */
+export function checker(x: number, y: number, z: number): boolean {
+  return ((Math.floor(x) + Math.floor(y) + Math.floor(z)) & 1) === 0;
+}
+
+/**
+ * How much of the checker to fade to its mean where a pixel covers a large part of a cell (a
+ * cheap stand-in for filtering, so the far plane is grey, not moiré): 0 for a pixel footprint
+ * below 0.15 cells, 1 above 0.5. The footprint is t·‖Δx‖, the world size of a pixel at t.
+ */
+export function checkerFade(footprint: number): number {
+  return Math.min(1, Math.max(0, (footprint - 0.15) / 0.35));
+}
+
+/** The plane's albedo at a point seen with the given pixel footprint. */
+export function planeAlbedo(x: number, y: number, z: number, footprint: number): RGB {
+  const c = checker(x, y, z) ? PLANE_LIGHT : PLANE_DARK;
+  const f = checkerFade(footprint);
+  return [
+    c[0] + (PLANE_MEAN[0] - c[0]) * f,
+    c[1] + (PLANE_MEAN[1] - c[1]) * f,
+    c[2] + (PLANE_MEAN[2] - c[2]) * f,
+  ];
+}
+
+/** Sky colour for a ray direction (not normalised). */
+export function sky(dx: number, dy: number, dz: number): RGB {
+  const s = 0.5 + (0.5 * dy) / Math.hypot(dx, dy, dz);
+  return [
+    SKY_HORIZON[0] + (SKY_ZENITH[0] - SKY_HORIZON[0]) * s,
+    SKY_HORIZON[1] + (SKY_ZENITH[1] - SKY_HORIZON[1]) * s,
+    SKY_HORIZON[2] + (SKY_ZENITH[2] - SKY_HORIZON[2]) * s,
+  ];
+}
+
+/** Lambert with ambient: albedo · (ambient + (1 − ambient) · max(0, n·l) · lit). */
+export function lambert(albedo: RGB, nDotL: number, lit: boolean): RGB {
+  const k = AMBIENT + (1 - AMBIENT) * (lit ? Math.max(0, nDotL) : 0);
+  return [albedo[0] * k, albedo[1] * k, albedo[2] * k];
+}
+
+/** GLSL declarations of the same constants, prepended to the preview shader. */
+export function shadingGlsl(): string {
+  const v = (c: RGB): string => `vec3(${c.map((x) => x.toFixed(6)).join(', ')})`;
+  return [
+    `const vec3 SPHERE_ALBEDO = ${v(SPHERE_ALBEDO)};`,
+    `const vec3 PLANE_LIGHT = ${v(PLANE_LIGHT)};`,
+    `const vec3 PLANE_DARK = ${v(PLANE_DARK)};`,
+    `const vec3 PLANE_MEAN = ${v(PLANE_MEAN)};`,
+    `const vec3 SKY_HORIZON = ${v(SKY_HORIZON)};`,
+    `const vec3 SKY_ZENITH = ${v(SKY_ZENITH)};`,
+    `const float AMBIENT = ${AMBIENT.toFixed(6)};`,
+    `const float SPAWN_REL = ${SPAWN_REL.toPrecision(17)};`,
+    `const int PRIM_NONE = ${PRIM_NONE};`,
+    `const int PRIM_PLANE = ${PRIM_PLANE};`,
+    `const int PRIM_SPHERE = ${PRIM_SPHERE};`,
+  ].join('\n');
+}
