@@ -1,10 +1,191 @@
 <script lang="ts">
   import { store } from './state/store.svelte';
+  import { ui } from './state/ui.svelte';
+  import RaySection from './sections/RaySection.svelte';
+  import PlaneSection from './sections/PlaneSection.svelte';
+  import TransformSection from './sections/TransformSection.svelte';
+  import SphereSection from './sections/SphereSection.svelte';
+  import GeometricSection from './sections/GeometricSection.svelte';
+  import PrecisionSection from './sections/PrecisionSection.svelte';
+  import Pixels from './sections/Pixels.svelte';
+  import CodeSection from './sections/CodeSection.svelte';
+  import CheatSheet from './sections/CheatSheet.svelte';
 
   store.loadFromHash(location.hash);
+
+  const TOC = [
+    ['ray', 'Ray'],
+    ['plane', 'Plane'],
+    ['transform', 'Matrix'],
+    ['sphere', 'Sphere'],
+    ['geometric', 'Geometric'],
+    ['precision', 'Precision'],
+    ['pixels', 'Pixels'],
+    ['code', 'Code'],
+    ['cheat', 'Cheat sheet'],
+  ] as const;
+
+  const IDS = new Set<string>(TOC.map(([id]) => id));
+
+  // The section the reader is in decides which summary is announced (see state/ui.svelte.ts).
+  function track(e: Event): void {
+    const el = e.target instanceof Element ? e.target.closest('section[id]') : null;
+    const id = el?.id;
+    if (id && IDS.has(id)) ui.active = id as typeof ui.active;
+  }
 </script>
 
-<main>
-  <h1>rayhit</h1>
-  {#if store.notice}<p role="alert">{store.notice}</p>{/if}
+<a class="skip" href="#ray">Skip to the first section</a>
+<header class="top">
+  <a class="brand" href="#ray" aria-label="rayhit, back to the start">rayhit</a>
+  <nav aria-label="Sections">
+    <ul>
+      {#each TOC as [id, name] (id)}
+        <li><a href="#{id}">{name}</a></li>
+      {/each}
+    </ul>
+  </nav>
+</header>
+
+<main onfocusin={track} onpointerdown={track}>
+  <div class="intro">
+    <h1>Where a ray meets a plane or a sphere</h1>
+    <p class="lede">
+      Two of the oldest formulas in graphics, derived step by step with your numbers, every edge
+      case one click away — and the same formulas as tested code in TypeScript, GLSL, C, Rust and
+      Python. Drag the handles in the 3D views, or type into any field; the derivations, plots and
+      the link in the address bar follow.
+    </p>
+    {#if store.notice}
+      <div class="notice" role="alert">
+        <p>{store.notice}</p>
+        <button type="button" onclick={() => store.dismissNotice()}>Dismiss</button>
+      </div>
+    {/if}
+  </div>
+  <RaySection />
+  <PlaneSection />
+  <TransformSection />
+  <SphereSection />
+  <GeometricSection />
+  <PrecisionSection />
+  <Pixels />
+  <CodeSection />
+  <CheatSheet />
 </main>
+<footer class="foot">
+  <p>
+    rayhit — every number on this page comes from the library in <code>packages/rayhit</code>; the
+    page only draws it. Numerics after Haines, Günther and Akenine-Möller, “Precision Improvements
+    for Ray/Sphere Intersection”, <cite>Ray Tracing Gems</cite>, ch. 7.
+  </p>
+</footer>
+
+<style>
+  .skip {
+    position: absolute;
+    left: 0.5rem;
+    top: -3rem;
+    background: #fff;
+    padding: 0.4rem 0.6rem;
+    z-index: 20;
+  }
+  .skip:focus {
+    top: 0.5rem;
+  }
+  .top {
+    position: sticky;
+    top: 0;
+    z-index: 10;
+    display: flex;
+    gap: 1rem;
+    align-items: center;
+    padding: 0.4rem 1rem;
+    background: rgba(255, 255, 255, 0.96);
+    border-bottom: 1px solid var(--border);
+  }
+  .brand {
+    font-weight: 700;
+    color: var(--text);
+    text-decoration: none;
+    font-size: 1.05rem;
+  }
+  nav {
+    overflow-x: auto;
+    min-width: 0;
+  }
+  nav ul {
+    list-style: none;
+    display: flex;
+    gap: 0.1rem;
+    margin: 0;
+    padding: 0;
+    white-space: nowrap;
+  }
+  nav a {
+    display: inline-block;
+    padding: 0.45rem 0.5rem;
+    color: var(--text-2);
+    text-decoration: none;
+    font-size: 0.92rem;
+    border-radius: 0.3rem;
+  }
+  nav a:hover {
+    background: var(--panel);
+    text-decoration: underline;
+  }
+  main {
+    max-width: 88rem;
+    margin: 0 auto;
+  }
+  .intro {
+    padding: 1.5rem 1rem 1rem;
+  }
+  h1 {
+    font-size: clamp(1.6rem, 4vw, 2.4rem);
+    margin: 0 0 0.5rem;
+  }
+  .lede {
+    max-width: 44rem;
+    font-size: 1.08rem;
+    color: var(--text-2);
+    margin: 0;
+  }
+  .notice {
+    margin-top: 1rem;
+    display: flex;
+    gap: 1rem;
+    align-items: center;
+    justify-content: space-between;
+    border: 2px solid var(--error);
+    border-radius: 0.4rem;
+    padding: 0.5rem 0.75rem;
+    background: #fff5f5;
+    max-width: 44rem;
+  }
+  .notice p {
+    margin: 0;
+  }
+  .notice button {
+    font: inherit;
+    min-height: 2.25rem;
+    padding: 0.2rem 0.75rem;
+    border: 1px solid var(--border-strong);
+    border-radius: 0.3rem;
+    background: #fff;
+    cursor: pointer;
+  }
+  .foot {
+    border-top: 1px solid var(--border);
+    padding: 1rem;
+    color: var(--muted);
+    font-size: 0.9rem;
+    max-width: 88rem;
+    margin: 0 auto;
+  }
+  @media (min-width: 1000px) {
+    .intro {
+      padding: 2.5rem 2rem 1rem;
+    }
+  }
+</style>

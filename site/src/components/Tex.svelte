@@ -6,8 +6,16 @@
   let {
     tex,
     display = false,
+    block = false,
     label,
-  }: { tex: string; display?: boolean; label?: string } = $props();
+  }: {
+    tex: string;
+    /** KaTeX display mode: centred, never wraps (scrolls when too wide). */
+    display?: boolean;
+    /** A display-style formula in inline mode, so a narrow screen wraps it at = and +. */
+    block?: boolean;
+    label?: string;
+  } = $props();
 
   let el: HTMLElement | undefined = $state();
   let rendered: string | null = null;
@@ -18,7 +26,7 @@
     if (!target || tex === rendered) return;
     rendered = tex;
     try {
-      katex.render(tex, target, {
+      katex.render(block ? `\\displaystyle ${tex}` : tex, target, {
         displayMode: display,
         trust: false,
         strict: 'error',
@@ -39,6 +47,7 @@
   bind:this={el}
   class="tex"
   class:display
+  class:block
   class:tex-error={failed}
   aria-label={label}
   role={label ? 'math' : undefined}
@@ -53,6 +62,13 @@
     overflow-x: auto;
     overflow-y: hidden;
     padding: 0.15rem 0;
+  }
+  .block {
+    display: block;
+    max-width: 100%;
+    overflow-x: auto;
+    overflow-y: hidden;
+    line-height: 2;
   }
   .tex-error {
     font-family: ui-monospace, monospace;

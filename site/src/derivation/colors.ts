@@ -2,21 +2,18 @@
 // (≥ 4.5:1) on the page background and on the highlight; the symbol is always shown with its
 // colour, so no reader has to tell terms apart by colour alone.
 
+import { TERM_COLOURS } from '../views/palette';
+
 export type Term = 'O' | 'D' | 't' | 'n' | 'P0' | 'C' | 'r' | 'a' | 'b' | 'c' | 'Delta' | 'L';
 
 export const TERM_COLOR: Readonly<Record<Term, string>> = {
-  O: '#0a5fb4',
-  D: '#c0392b',
-  t: '#7b2fa8',
-  n: '#1e7b34',
-  P0: '#9a5b00',
-  C: '#00758a',
-  r: '#c2185b',
-  a: '#4a5a8c',
-  b: '#8b4513',
-  c: '#4b6b2a',
-  Delta: '#b03a00',
-  L: '#2f5f6f',
+  // The seven shared with the 3D view and the plots (one palette, views/palette.ts).
+  ...TERM_COLOURS,
+  a: '#6b5b00',
+  b: '#00607a',
+  c: '#7a4a2a',
+  Delta: '#8a1538',
+  L: '#2f4f4f',
 };
 
 /** The symbol of each term as TeX (bold for vectors). */
@@ -44,15 +41,15 @@ export const TERM_NAME: Readonly<Record<Term, string>> = {
   P0: 'point on the plane',
   C: 'sphere centre',
   r: 'sphere radius',
-  a: 'a = D·D',
-  b: 'b = 2 D·L',
-  c: 'c = L·L − r²',
+  a: '= D·D',
+  b: '= 2 D·L',
+  c: '= L·L − r²',
   Delta: 'discriminant',
-  L: 'L = O − C',
+  L: '= O − C',
 };
 
-export const PAGE_BACKGROUND = '#fcfcfa';
-export const HIGHLIGHT_BACKGROUND = '#fff3c4';
+export const PAGE_BACKGROUND = '#ffffff';
+export const HIGHLIGHT_BACKGROUND = '#fff8e1';
 
 /** Wraps TeX in the term's colour. */
 export function col(term: Term, tex: string): string {

@@ -68,7 +68,7 @@ function caseTex(s: SphereSteps, tMin: number, tMax: number): string {
 
 export function sphereDerivation(scene: Scene): SphereDerivation {
   const { ray, range, sphere } = scene;
-  const { origin: o, direction: d } = ray;
+  const o = ray.origin;
   const s = sphereSteps(ray, sphere, range);
   const { tMin, tMax } = range;
   const r = sphere.radius;

@@ -1,6 +1,6 @@
 // ViewModels for the 3D views, built only from the library's results (views draw, never solve).
 import { at, mat4TransformPoint, type Intersection } from 'rayhit';
-import type { Marker, V3, ViewModel } from '../views/types';
+import type { Marker, TMark, V3, ViewModel } from '../views/types';
 import type { Scene } from '../state/scene';
 import type { GeometricDerivation } from './geometric';
 import type { PlaneDerivation } from './plane';
@@ -112,4 +112,14 @@ export function transformView(scene: Scene, t: TransformDerivation): ViewModel {
     markers,
     caseName: t.plane.hit ? 'hit' : t.plane.reason,
   };
+}
+
+/** Marks for the t number line: the view's markers, plus (plane) the unchecked quotient. */
+export function marksOf(model: ViewModel, unchecked?: number): TMark[] {
+  const marks: TMark[] = model.markers
+    .filter((m) => m.label !== 'M·n (wrong)')
+    .map((m) => ({ t: m.t, label: m.label, kind: m.kind }));
+  if (unchecked !== undefined)
+    marks.push({ t: unchecked, label: 'unchecked n·(P₀−O)/(n·D)', kind: 'miss' });
+  return marks;
 }

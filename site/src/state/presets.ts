@@ -258,7 +258,7 @@ export const PRESETS: readonly Preset[] = [
     condition: 'unit sphere placed by M = T·R·S',
     result: 'hit on the ellipsoid, normal by (M⁻¹)ᵀ',
     reason: 'hit',
-    scene: scene(),
+    scene: scene(['transform.scale', v(2, 0.5, 1.5)], ['transform.rotate', v(0, 30, 40)]),
   },
   {
     id: 'float32-failure',

@@ -3,6 +3,7 @@
 import { applySet, type Path, type Scene } from './scene';
 import { decodeScene, encodeScene } from './url';
 import type { Preset } from './presets';
+import type { HandlePath, V3 } from '../views/types';
 
 const URL_DEBOUNCE_MS = 150;
 
@@ -13,6 +14,14 @@ class SceneStore {
   notice: string | null = $state(null);
   /** Id of the preset last loaded, while the scene still equals it. */
   presetId: string | null = $state(null);
+
+  /** The last refusal of a drag from a view (shown next to it), or null. */
+  refusal: string | null = $state(null);
+
+  /** What the views call: the same validated setter as the fields. */
+  propose = (path: HandlePath, value: V3 | number): void => {
+    this.refusal = this.set(path, value);
+  };
 
   #timer: ReturnType<typeof setTimeout> | undefined;
   #presetScene: Scene | null = null;

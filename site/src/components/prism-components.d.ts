@@ -1,0 +1,2 @@
+// Prism's language files extend the global Prism and export nothing.
+declare module 'prismjs/components/*';

@@ -1,0 +1,46 @@
+<script lang="ts">
+  import Scene3D from '../views/Scene3D.svelte';
+  import Steps from '../components/Steps.svelte';
+  import Legend from '../components/Legend.svelte';
+  import { geometricDerivation } from '../derivation/geometric';
+  import { sphereDerivation } from '../derivation/sphere';
+  import { geometricView } from '../derivation/views';
+  import { store } from '../state/store.svelte';
+  import { ui } from '../state/ui.svelte';
+
+  const g = $derived(geometricDerivation(store.current));
+  const sd = $derived(sphereDerivation(store.current));
+  const model = $derived(geometricView(store.current, g, sd));
+</script>
+
+<section id="geometric" class="section" aria-labelledby="geometric-title">
+  <h2 id="geometric-title">5. The geometric view</h2>
+  <div class="section-grid">
+    <div class="lead">
+      <div class="prose">
+        <p>
+          Forget the algebra for a moment. Drop a perpendicular from the centre onto the ray: its
+          foot is the point of the line nearest C. If that point is farther than r from C the ray
+          misses; otherwise a right triangle — hypotenuse r, one side the distance d — gives the
+          half-chord, and the two hits sit that far either side of the foot.
+        </p>
+      </div>
+      <Legend terms={['O', 'D', 't', 'C', 'r', 'L', 'a', 'Delta']} />
+    </div>
+    <div class="body">
+      <Steps steps={g.steps} caseLabel={g.solved.case} />
+    </div>
+    <div class="side controls">
+      <Scene3D
+        {model}
+        propose={store.propose}
+        label="The sphere, the foot of the perpendicular from C and the half-chord"
+      />
+      <p class="summary" aria-live={ui.active === 'geometric' ? 'polite' : 'off'}>{g.summary}</p>
+      <p class="prose">
+        The scene is the one from section 4: drag C, r or the ray there or here, and both
+        derivations follow.
+      </p>
+    </div>
+  </div>
+</section>

@@ -1,0 +1,215 @@
+<script lang="ts">
+  import { onMount } from 'svelte';
+  import NumberField from '../components/NumberField.svelte';
+  import PresetButtons from '../components/PresetButtons.svelte';
+  import {
+    precisionTable,
+    VARIANT_LABEL,
+    CORRECT_ULPS,
+    type Oracle,
+  } from '../derivation/precision';
+  import { plain } from '../derivation/fmt';
+  import { precisionScene } from '../state/precision';
+  import { NUM_SPECS } from '../state/scene';
+  import { store } from '../state/store.svelte';
+  import { ui } from '../state/ui.svelte';
+
+  let oracle: Oracle | null = $state.raw(null);
+  let oracleError: string | null = $state(null);
+
+  onMount(() => {
+    // The exact BigInt oracle is only needed here: load it after the page is up.
+    import('../../../vectors/oracle').then(
+      (m) => (oracle = m),
+      (e: unknown) => (oracleError = e instanceof Error ? e.message : String(e)),
+    );
+  });
+
+  const ps = $derived(precisionScene(store.current));
+  const rows = $derived(precisionTable(ps, oracle));
+  const logDistance = $derived(Math.log10(store.current.precision.distance));
+
+  function onslide(e: Event & { currentTarget: HTMLInputElement }): void {
+    const v = Number(e.currentTarget.value);
+    store.set('precision.distance', Math.min(1e8, Math.max(1, Number((10 ** v).toPrecision(3)))));
+  }
+
+  const VERDICT: Record<string, string> = {
+    correct: 'correct',
+    'wrong-t': 'wrong t',
+    'false-miss': 'false miss',
+    'false-hit': 'false hit',
+    unknown: '…',
+  };
+
+  const summary = $derived.by(() => {
+    const bad = rows.filter((r) => r.verdict !== 'correct' && r.verdict !== 'unknown');
+    if (!oracle) return 'Loading the exact oracle…';
+    if (rows.length === 0) return 'The direction is zero: there is no scene to measure.';
+    return bad.length === 0
+      ? `At ${plain(store.current.precision.distance)} radii every variant is within ${CORRECT_ULPS} ulps of the exact t.`
+      : `At ${plain(store.current.precision.distance)} radii: ${bad.map((r) => `${r.variant} ${r.precision} ${VERDICT[r.verdict]}`).join(', ')}.`;
+  });
+</script>
+
+<section id="precision" class="section" aria-labelledby="precision-title">
+  <h2 id="precision-title">6. Precision</h2>
+  <div class="prose">
+    <p>
+      Every formula above is exact on paper. In floating point, b² − 4ac subtracts two numbers that
+      are both about |L|²: for a small sphere far away they agree in almost every digit, and the
+      difference — the only part that matters — is made of rounding errors. Here is your ray with a
+      sphere of your radius pushed along it, computed four ways, in float64 and in float32 (as a GPU
+      does), against the exact answer (BigInt rationals, from <code>vectors/oracle.ts</code>).
+    </p>
+  </div>
+  <div class="precision-controls">
+    <label for="distance-slider">
+      distance: {plain(store.current.precision.distance, 4)} radii
+    </label>
+    <input
+      id="distance-slider"
+      type="range"
+      min="0"
+      max="8"
+      step="0.01"
+      value={logDistance}
+      aria-valuetext="{plain(store.current.precision.distance, 4)} radii"
+      oninput={onslide}
+    />
+    <NumberField
+      path="precision.distance"
+      spec={NUM_SPECS['precision.distance']}
+      label="distance (radii, 1 … 1e8)"
+      labelTex="distance in radii"
+      value={store.current.precision.distance}
+    />
+    <NumberField
+      path="precision.offset"
+      spec={NUM_SPECS['precision.offset']}
+      label="sideways offset h/r"
+      labelTex="offset h over r"
+      value={store.current.precision.offset}
+    />
+  </div>
+  <PresetButtons section="precision" />
+  <p class="summary" aria-live={ui.active === 'precision' ? 'polite' : 'off'}>{summary}</p>
+  {#if oracleError}<p role="alert">The exact oracle failed to load: {oracleError}</p>{/if}
+  <div class="table-wrap">
+    <table>
+      <caption>
+        Your ray and a sphere of radius {plain(store.current.sphere.radius)} at {plain(
+          store.current.precision.distance,
+          4,
+        )} radii: computed t against the exact t; error in t units and in ulps of the exact t in that
+        precision
+      </caption>
+      <thead>
+        <tr>
+          <th scope="col">formula</th>
+          <th scope="col">precision</th>
+          <th scope="col">result</th>
+          <th scope="col">computed t</th>
+          <th scope="col">exact t</th>
+          <th scope="col">|error|</th>
+          <th scope="col">error (ulps)</th>
+          <th scope="col">verdict</th>
+        </tr>
+      </thead>
+      <tbody>
+        {#each rows as row (row.variant + row.precision)}
+          <tr class={row.verdict}>
+            <th scope="row">{VARIANT_LABEL[row.variant]}</th>
+            <td>{row.precision === 'f64' ? 'float64' : 'float32'}</td>
+            <td>{row.reason}</td>
+            <td class="n">{row.reason === 'hit' ? plain(row.t, 'exact') : '—'}</td>
+            <td class="n">
+              {row.exact === null
+                ? '…'
+                : Number.isNaN(row.exact)
+                  ? row.exactReason
+                  : plain(row.exact, 'exact')}
+            </td>
+            <td class="n">
+              {row.ulps === null || row.exact === null
+                ? '—'
+                : plain(Math.abs(row.t - row.exact), 3)}
+            </td>
+            <td class="n">{row.ulps === null ? '—' : plain(row.ulps, 3)}</td>
+            <td><span class="verdict">{VERDICT[row.verdict]}</span></td>
+          </tr>
+        {/each}
+      </tbody>
+    </table>
+  </div>
+  <div class="prose">
+    <p>
+      The stable roots fix the subtraction −b ± √Δ (the smaller root no longer cancels), but the
+      discriminant still cancels. The RTG form computes it as a·(r² − |L − (b′/a)D|²) — two numbers
+      of the size of r², not of |L|² — and stays correct all the way to 1e8 radii. Float32 runs out
+      of digits much sooner: at 4096 radii the textbook discriminant has nothing left (the "float32
+      failure" case).
+    </p>
+  </div>
+</section>
+
+<style>
+  .precision-controls {
+    display: grid;
+    grid-template-columns: minmax(0, 1fr);
+    gap: 0.5rem;
+    max-width: 48rem;
+  }
+  @media (min-width: 700px) {
+    .precision-controls {
+      grid-template-columns: 12rem minmax(0, 1fr) 11rem 11rem;
+      align-items: end;
+    }
+  }
+  input[type='range'] {
+    width: 100%;
+    min-height: 2.25rem;
+    accent-color: var(--accent);
+  }
+  .table-wrap {
+    overflow-x: auto;
+    margin: 0.5rem 0 1rem;
+  }
+  table {
+    border-collapse: collapse;
+    font-size: 0.9rem;
+    min-width: 44rem;
+  }
+  caption {
+    text-align: left;
+    color: var(--muted);
+    padding-bottom: 0.3rem;
+  }
+  th,
+  td {
+    text-align: left;
+    border-bottom: 1px solid var(--border);
+    padding: 0.3rem 0.5rem;
+  }
+  td.n {
+    font-variant-numeric: tabular-nums;
+    font-family: ui-monospace, monospace;
+    font-size: 0.85rem;
+  }
+  .verdict {
+    font-weight: 600;
+  }
+  tr.wrong-t .verdict,
+  tr.false-miss .verdict,
+  tr.false-hit .verdict {
+    color: var(--miss);
+  }
+  tr.correct .verdict {
+    color: var(--hit);
+  }
+  tr.wrong-t,
+  tr.false-miss,
+  tr.false-hit {
+    background: var(--highlight);
+  }
+</style>

@@ -1,0 +1,94 @@
+<script lang="ts">
+  import Scene3D from '../views/Scene3D.svelte';
+  import Steps from '../components/Steps.svelte';
+  import Legend from '../components/Legend.svelte';
+  import VecField from '../components/VecField.svelte';
+  import NumberField from '../components/NumberField.svelte';
+  import Tex from '../components/Tex.svelte';
+  import { rayDerivation } from '../derivation/ray';
+  import { rayView } from '../derivation/views';
+  import { sym } from '../derivation/colors';
+  import { NUM_SPECS } from '../state/scene';
+  import { store } from '../state/store.svelte';
+  import { ui } from '../state/ui.svelte';
+
+  const d = $derived(rayDerivation(store.current));
+  const model = $derived(rayView(store.current, d.probe));
+  const sliderMax = $derived(Math.max(10, Math.ceil(Math.abs(store.current.tProbe))));
+
+  function onslide(e: Event & { currentTarget: HTMLInputElement }): void {
+    store.set('tProbe', Number(e.currentTarget.value));
+  }
+</script>
+
+<section id="ray" class="section" aria-labelledby="ray-title">
+  <h2 id="ray-title">1. What is a ray</h2>
+  <div class="section-grid">
+    <div class="lead">
+      <div class="prose">
+        <p>
+          A ray is a starting point <Tex tex={sym('O')} /> and a direction <Tex tex={sym('D')} />.
+          Every point on it is <Tex tex={`${sym('O')} + ${sym('t')}\\,${sym('D')}`} /> for one number
+          <Tex tex={sym('t')} />: t = 0 is the origin, t = 1 is one step of D further. Negative t is
+          the half-line behind the origin, drawn dashed — on the line, but not on the ray.
+        </p>
+        <p>
+          <strong>t is a distance only when |D| = 1.</strong> Otherwise it counts steps of length |D|.
+          The library never normalises D for you: every t it returns is in units of |D|.
+        </p>
+      </div>
+      <Legend terms={['O', 'D', 't']} />
+    </div>
+    <div class="body">
+      <Steps steps={d.steps} />
+    </div>
+    <div class="side controls">
+      <Scene3D {model} propose={store.propose} label="The ray R(t) = O + tD and the point at t" />
+      <p class="summary" aria-live={ui.active === 'ray' ? 'polite' : 'off'}>{d.summary}</p>
+      <VecField path="ray.origin" value={store.current.ray.origin} legend="origin" tex={sym('O')} />
+      <VecField
+        path="ray.direction"
+        value={store.current.ray.direction}
+        legend="direction"
+        tex={sym('D')}
+      />
+      <div class="probe">
+        <label for="t-slider">t along the ray</label>
+        <input
+          id="t-slider"
+          type="range"
+          min={-sliderMax}
+          max={sliderMax}
+          step="0.05"
+          value={store.current.tProbe}
+          oninput={onslide}
+        />
+        <NumberField
+          path="tProbe"
+          spec={NUM_SPECS.tProbe}
+          label="t"
+          labelTex="t probe"
+          value={store.current.tProbe}
+        />
+      </div>
+    </div>
+  </div>
+</section>
+
+<style>
+  .probe {
+    display: grid;
+    grid-template-columns: auto minmax(0, 1fr) 6rem;
+    gap: 0.5rem;
+    align-items: end;
+  }
+  .probe label {
+    font-size: 0.9rem;
+    align-self: center;
+  }
+  input[type='range'] {
+    width: 100%;
+    min-height: 2.25rem;
+    accent-color: var(--accent);
+  }
+</style>

@@ -1,0 +1,102 @@
+<script lang="ts">
+  import Scene3D from '../views/Scene3D.svelte';
+  import FtPlot from '../views/FtPlot.svelte';
+  import Steps from '../components/Steps.svelte';
+  import Legend from '../components/Legend.svelte';
+  import VecField from '../components/VecField.svelte';
+  import NumberField from '../components/NumberField.svelte';
+  import RangeFields from '../components/RangeFields.svelte';
+  import PresetButtons from '../components/PresetButtons.svelte';
+  import Tex from '../components/Tex.svelte';
+  import { sphereDerivation } from '../derivation/sphere';
+  import { sphereView } from '../derivation/views';
+  import { sym } from '../derivation/colors';
+  import { NUM_SPECS } from '../state/scene';
+  import { store } from '../state/store.svelte';
+  import { ui } from '../state/ui.svelte';
+
+  const d = $derived(sphereDerivation(store.current));
+  const model = $derived(sphereView(store.current, d));
+  const s = $derived(d.solved);
+  const hit = $derived(s.result.hit);
+  const roots = $derived(s.valid && s.disc >= 0 ? [s.t0, s.t1] : []);
+  const chosenT = $derived(s.result.hit ? s.result.t : null);
+</script>
+
+<section id="sphere" class="section" aria-labelledby="sphere-title">
+  <h2 id="sphere-title">4. Ray–sphere</h2>
+  <div class="section-grid">
+    <div class="lead">
+      <div class="prose">
+        <p>
+          A sphere is every point at distance <Tex tex={sym('r')} /> from its centre <Tex
+            tex={sym('C')}
+          />. Start with C at the origin — then L = O − C is just O — and the same steps work for
+          any centre. Squared distances keep square roots out until the very end.
+        </p>
+      </div>
+      <Legend terms={['O', 'D', 't', 'C', 'r', 'L', 'a', 'b', 'c', 'Delta']} />
+    </div>
+    <div class="body">
+      <Steps steps={d.steps} caseLabel={s.case} />
+      <h3 class="sub">f(t) = a t² + b t + c on the ray's t axis</h3>
+      <FtPlot
+        a={s.a}
+        b={s.b}
+        c={s.c}
+        {roots}
+        tMin={store.current.range.tMin}
+        tMax={store.current.range.tMax}
+        chosen={chosenT}
+      />
+      <h3 class="sub">The trap: min() of the roots</h3>
+      <Steps steps={[d.minTrap]} />
+      <div class="prose">
+        <p>
+          Many snippets return <code>min(t0, t1)</code>. With the origin inside the sphere t0 is
+          negative — a point behind the ray — and the right answer is t1, where the ray leaves. With
+          no real root, √Δ is NaN, so both roots and their minimum are NaN, and NaN compares false
+          with everything: whether that is a hit or a miss depends on how the comparison is written.
+          The rule that is always right: the smallest root inside [tMin, tMax].
+        </p>
+      </div>
+      <h3 class="sub">Shorter: half-b, and a = 1</h3>
+      <Steps steps={d.halfB} />
+    </div>
+    <div class="side controls">
+      <Scene3D {model} propose={store.propose} label="The ray and the sphere |P − C| = r" />
+      <p
+        class="summary"
+        class:hit
+        class:miss={!hit}
+        aria-live={ui.active === 'sphere' ? 'polite' : 'off'}
+      >
+        {d.summary}
+      </p>
+      <PresetButtons section="sphere" />
+      <VecField
+        path="sphere.center"
+        value={store.current.sphere.center}
+        legend="centre"
+        tex={sym('C')}
+      />
+      <div class="controls-row">
+        <NumberField
+          path="sphere.radius"
+          spec={NUM_SPECS['sphere.radius']}
+          label="radius r"
+          labelTex="radius r"
+          value={store.current.sphere.radius}
+        />
+      </div>
+      <VecField path="ray.origin" value={store.current.ray.origin} legend="origin" tex={sym('O')} />
+      <VecField
+        path="ray.direction"
+        value={store.current.ray.direction}
+        legend="direction"
+        tex={sym('D')}
+      />
+      <RangeFields />
+    </div>
+  </div>
+</section>
