@@ -21,16 +21,11 @@ export const CHROMIUM_ARGS = [
 ];
 
 /**
- * Where the preview lives: the built page (site/dist) when its App includes the preview
- * section, else a page of only the preview section and the precision pair (the fixture),
- * built here with the site's own Vite config and the same CSP.
+ * The page of only the preview section and the precision pair (e2e/preview-fixture), built
+ * here with the site's own Vite config and the same CSP, so the preview's tests run against
+ * the current sources whatever state the full page is in.
  */
-export async function builtPage(): Promise<{ dir: string; kind: 'site' | 'fixture' }> {
-  const dist = join(SITE, 'dist');
-  if (process.env.PREVIEW_E2E_TARGET !== 'fixture' && existsSync(join(dist, 'index.html'))) {
-    const app = readFileSync(join(SITE, 'src', 'App.svelte'), 'utf8');
-    if (app.includes('Pixels')) return { dir: dist, kind: 'site' };
-  }
+export async function buildFixture(): Promise<string> {
   const { build } = await import('vite');
   const outDir = join(FIXTURE, 'dist');
   await build({
@@ -39,7 +34,13 @@ export async function builtPage(): Promise<{ dir: string; kind: 'site' | 'fixtur
     logLevel: 'warn',
     build: { outDir, emptyOutDir: true },
   });
-  return { dir: outDir, kind: 'fixture' };
+  return outDir;
+}
+
+/** The built full page (site/dist), or null when `npm run build -w site` has not run. */
+export function builtSite(): string | null {
+  const dist = join(SITE, 'dist');
+  return existsSync(join(dist, 'index.html')) ? dist : null;
 }
 
 const MIME: Record<string, string> = {

@@ -26,9 +26,25 @@ export interface PreviewProbe {
 
 const KEY = 'rayhitProbe';
 
-export function attachProbe(el: HTMLElement, probe: PreviewProbe): () => void {
+/** The precision pair's handle: the measured counts, and the distance to set. */
+export interface PairProbe {
+  path(): string;
+  renders(): number;
+  counts(): {
+    distance: number;
+    textbook: { wrong: number; total: number; sphere: number };
+    rtg: { wrong: number; total: number; sphere: number };
+  } | null;
+  setDistance(d: number): void;
+}
+
+export function attachProbe(
+  el: HTMLElement,
+  probe: PreviewProbe | PairProbe,
+  kind: 'preview' | 'precision-pair' = 'preview',
+): () => void {
   Object.defineProperty(el, KEY, { value: probe, configurable: true, enumerable: false });
-  el.dataset.probe = 'preview';
+  el.dataset.probe = kind;
   return () => {
     delete (el as unknown as Record<string, unknown>)[KEY];
     delete el.dataset.probe;
