@@ -28,7 +28,7 @@
 
   const uid = $props.id();
   const H = 240;
-  const M = { l: 40, r: 18, t: 40, b: 50 };
+  const M = { l: 40, r: 18, t: 40, b: 50 }; // room for tick, window and off-scale labels
   let width = $state(0);
   const W = $derived(Math.max(300, width));
 
@@ -58,6 +58,17 @@
     return lerp(y1, y0, Math.max(-2, Math.min(3, u)));
   }
   const inDom = (t: number): boolean => t >= dom.lo && t <= dom.hi;
+  /** Rough width of a 13 px label, to keep labels inside the plot's width. */
+  const textWidth = (text: string): number => text.length * 7.2;
+  /** x and anchor for a label next to x, preferring `side`, flipped or pinned to stay inside. */
+  function placeLabel(x: number, text: string, side: number): { x: number; anchor: string } {
+    const w = textWidth(text);
+    if (side < 0 && x - 8 - w < 2) side = 1;
+    if (side > 0 && x + 8 + w > W - 2) side = x - 8 - w >= 2 ? -1 : 0;
+    if (side < 0) return { x: x - 8, anchor: 'end' };
+    if (side > 0) return { x: x + 8, anchor: 'start' };
+    return { x: Math.min(W - 2 - w / 2, Math.max(2 + w / 2, x)), anchor: 'middle' };
+  }
 
   const path = $derived(
     samples.map(([t, g], i) => `${i ? 'L' : 'M'}${xs(t).toFixed(2)} ${ys(g).toFixed(2)}`).join(''),
@@ -158,8 +169,8 @@
         <line class="zero" x1={x0} x2={x1} y1={zeroY} y2={zeroY} />
         <text class="small" x={x0 - 6} y={zeroY + 4} text-anchor="end">0</text>
       {/if}
-      <text class="axis-name" x={x0} y={y0 - 8}>f(t)</text>
-      <text class="axis-name" x={x1} y={y1 + 36} text-anchor="end" dy="14">t</text>
+      <text class="axis-name" x={x0 - 6} y={y0 + 10} text-anchor="end">f(t)</text>
+      <text class="axis-name" x={x1 + 5} y={y1 + 18}>t</text>
       {#each ticks as tk (tk.t)}
         <line class="tick" x1={xs(tk.t)} x2={xs(tk.t)} {y1} y2={y1 + 5} />
         <text class="small" x={xs(tk.t)} y={y1 + 18} text-anchor="middle">{tk.text}</text>
@@ -168,7 +179,8 @@
       {#if probe}
         <line class="probe" x1={probe.x} x2={probe.x} y1={y0} y2={y1} />
         <circle class="probe-dot" cx={probe.x} cy={Math.max(y0, Math.min(y1, probe.y))} r="4" />
-        <text class="small halo" x={probe.x} y={y0 + 12} text-anchor="middle">{probe.text}</text>
+        {@const at = placeLabel(probe.x, probe.text, 0)}
+        <text class="small halo" x={at.x} y={y0 + 12} text-anchor={at.anchor}>{probe.text}</text>
       {/if}
       {#each rootLabels as r (r.text)}
         {#if inDom(r.t)}

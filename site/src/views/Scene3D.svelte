@@ -97,6 +97,7 @@
     el.addEventListener('pointerup', endDrag);
     el.addEventListener('pointercancel', endDrag);
     el.addEventListener('pointerleave', onPointerLeave);
+    el.addEventListener('keydown', onKeyDown);
     resize();
     s.setModel(untrack(() => $state.snapshot(model) as ViewModel));
     return () => {
@@ -107,6 +108,7 @@
       el.removeEventListener('pointerup', endDrag);
       el.removeEventListener('pointercancel', endDrag);
       el.removeEventListener('pointerleave', onPointerLeave);
+      el.removeEventListener('keydown', onKeyDown);
       canvas?.removeEventListener('webglcontextlost', lost);
       canvas?.removeEventListener('webglcontextrestored', restored);
       layer?.clear();
@@ -303,13 +305,14 @@
   }
 </script>
 
-<figure class="scene3d" use:paletteVars>
+<div class="scene3d" use:paletteVars>
   {#if status === 'no-webgl'}
     <div class="notice standalone" role="note">
       The 3D view needs WebGL 2, which this browser does not provide (or has turned off). Every
       derivation, number and plot on the page works without it.
     </div>
   {:else}
+    <!-- role="application": arrow keys drive the handles, so screen readers pass keys through -->
     <!-- svelte-ignore a11y_no_noninteractive_tabindex -->
     <div
       class="view case-{style}"
@@ -318,7 +321,6 @@
       role="application"
       aria-label={label}
       aria-describedby="{uid}-help"
-      onkeydown={onKeyDown}
     >
       <canvas class="canvas" bind:this={canvas}></canvas>
       <div class="overlay" bind:this={overlay} aria-hidden="true"></div>
@@ -330,7 +332,7 @@
       {/if}
     </div>
   {/if}
-  <figcaption class="caption">
+  <div class="caption">
     <p class="case" bind:this={caption}>
       <span class="swatch" aria-hidden="true"></span>
       <span class="case-name">Case: {captionText}</span>
@@ -343,9 +345,9 @@
       </p>
       <button type="button" class="reset" onclick={resetView}>Reset view</button>
     {/if}
-  </figcaption>
+  </div>
   <p class="sr-only" aria-live="polite">{announcement}</p>
-</figure>
+</div>
 
 <style>
   .scene3d {
@@ -357,7 +359,7 @@
   .view {
     position: relative;
     width: 100%;
-    aspect-ratio: 4 / 3;
+    aspect-ratio: 1 / 1;
     max-height: 72vh;
     border: 2px solid #d6d6d6;
     border-radius: 6px;
@@ -365,7 +367,12 @@
     background: #ffffff;
     outline-offset: 2px;
   }
-  @media (min-width: 900px) {
+  @media (min-width: 600px) {
+    .view {
+      aspect-ratio: 4 / 3;
+    }
+  }
+  @media (min-width: 1200px) {
     .view {
       aspect-ratio: 16 / 10;
     }

@@ -149,7 +149,7 @@
         <line class="tick" x1={tk.x} x2={tk.x} y1={AXIS_Y} y2={AXIS_Y + 5} />
         <text class="small" x={tk.x} y={AXIS_Y + 19} text-anchor="middle">{tk.text}</text>
       {/each}
-      <text class="axis-name" x={W - 6} y="14" text-anchor="end">t</text>
+      <text class="axis-name" x={W - 4} y={AXIS_Y - 10} text-anchor="end">t</text>
       {#each placed as m, i (i)}
         <line class="leader" x1={m.x} x2={m.x} y1={m.y + 3} y2={AXIS_Y - 6} />
         {#if m.kind === 'probe'}

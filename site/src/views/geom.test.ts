@@ -169,6 +169,8 @@ describe('keyboard steps', () => {
   it('moves one component by the step without float noise', () => {
     expect(keyValue(v3(0.2, 0, 0), { axis: 'x', sign: 1 }, 0.1)).toEqual(v3(0.3, 0, 0));
     expect(keyValue(1, { axis: 'x', sign: -1 }, 0.01)).toBe(0.99);
+    // No snapping to the step's grid: −2.25 + 0.1 is −2.15, not −2.1.
+    expect(keyValue(v3(-2.25, 0, 0), { axis: 'x', sign: 1 }, 0.1)).toEqual(v3(-2.15, 0, 0));
   });
   it('reads the current value a handle controls', () => {
     const hs = handlesFor(base, sceneBounds(base), v3(1, 0, 0));

@@ -70,7 +70,7 @@ export function sceneBounds(model: ViewModel): Bounds {
     const c = m ? transformPoint(m, model.sphere.center) : model.sphere.center;
     radii.push([c, model.sphere.radius * (m ? maxScale(m) : 1)]);
   }
-  if (model.plane) pts.push(m ? transformPoint(m, model.plane.point) : model.plane.point);
+  if (model.plane) pts.push(model.plane.point);
   for (const mk of model.markers) pts.push(mk.point);
   if (model.geometric) pts.push(model.geometric.closest);
   const fin = pts.filter(isFiniteV);
@@ -120,8 +120,8 @@ export function normalLength(b: Bounds): number {
 
 /**
  * The drag handles a model shows. `sideways` is the unit screen-right vector of the camera,
- * where the radius handle sits on the sphere's outline. Transformed primitives (a matrix is
- * set) are placed by the section's matrix fields, so they get no handles here.
+ * where the radius handle sits on the sphere's outline. In the transform section the primitives
+ * are placed by the matrix fields, so they get no handles here.
  */
 export function handlesFor(model: ViewModel, b: Bounds, sideways: V3): Handle[] {
   const out: Handle[] = [
@@ -142,7 +142,7 @@ export function handlesFor(model: ViewModel, b: Bounds, sideways: V3): Handle[] 
       point: add(model.origin, model.direction),
     },
   ];
-  if (model.plane && !model.matrix) {
+  if (model.plane && model.kind !== 'transform') {
     const n = normalize(model.plane.normal);
     out.push({
       id: 'P0',
@@ -162,7 +162,7 @@ export function handlesFor(model: ViewModel, b: Bounds, sideways: V3): Handle[] 
         point: add(model.plane.point, scale(n, normalLength(b))),
       });
   }
-  if (model.sphere && !model.matrix) {
+  if (model.sphere && !model.matrix && model.kind !== 'transform') {
     const { center, radius } = model.sphere;
     out.push({
       id: 'C',
@@ -231,9 +231,9 @@ export function roundToStep(x: number, step: number): number {
 export const roundV = (p: V3, step: number): V3 =>
   v3(roundToStep(p.x, step), roundToStep(p.y, step), roundToStep(p.z, step));
 
-/** Keyboard and drag steps for a scene of this size: a 1·10^k step near R/50, and a tenth of it. */
+/** Keyboard and drag steps for a scene of this size: the 10^k at or below R/20, and a tenth of it. */
 export function stepsFor(b: Bounds): { coarse: number; fine: number } {
-  const k = Math.floor(Math.log10(Math.max(b.radius, 1e-300) / 50));
+  const k = Math.floor(Math.log10(Math.max(b.radius, 1e-300) / 20));
   const coarse = Math.pow(10, Math.max(-300, Math.min(300, k)));
   return { coarse, fine: coarse / 10 };
 }
@@ -300,9 +300,11 @@ export function currentValue(h: Handle, model: ViewModel): V3 | number | null {
 
 /** The value one key press proposes: a vector moves one component; a number moves up with →/↑/PgUp. */
 export function keyValue(current: V3 | number, move: KeyMove, step: number): V3 | number {
-  if (typeof current === 'number') return roundToStep(current + move.sign * step, step);
+  // Round only the float noise away (0.1 + 0.2), three digits below the step: no snapping.
+  const clean = step / 1000;
+  if (typeof current === 'number') return roundToStep(current + move.sign * step, clean);
   const next = { x: current.x, y: current.y, z: current.z };
-  next[move.axis] = roundToStep(next[move.axis] + move.sign * step, step);
+  next[move.axis] = roundToStep(next[move.axis] + move.sign * step, clean);
   return next;
 }
 

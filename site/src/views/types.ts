@@ -31,9 +31,7 @@ export interface Marker {
   readonly point: V3;
   readonly label: string; // 'hit' | 'entry' | 'exit' | 'probe' | …, plain text, never HTML
   readonly kind: 'hit' | 'root' | 'probe' | 'miss';
-  readonly normal?: V3; // unit normal to draw at the point, if any
-  /** Transform section: the normal carried back with M instead of (M⁻¹)ᵀ, drawn as the wrong one. */
-  readonly wrongNormal?: V3;
+  readonly normal?: V3; // unit normal to draw at the point, if any (on a 'miss' marker: drawn as a wrong normal)
 }
 
 /** Everything a 3D view needs, all already computed. */
@@ -44,7 +42,8 @@ export interface ViewModel {
   readonly tMin: number;
   readonly tMax: number; // may be Infinity: draw to the view's far extent
   readonly plane?: { readonly point: V3; readonly normal: V3 };
-  /** Sphere, or an ellipsoid when `matrix` is set (column-major object-to-world 4×4). */
+  /** The plane is always in world space. */
+  /** Sphere, or an ellipsoid when `matrix` is set (column-major object-to-world 4×4, sphere in object space). */
   readonly sphere?: { readonly center: V3; readonly radius: number };
   readonly matrix?: readonly number[];
   readonly markers: readonly Marker[];

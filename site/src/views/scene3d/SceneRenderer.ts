@@ -122,7 +122,18 @@ export class SceneRenderer {
     readonly canvas: HTMLCanvasElement,
     private readonly onRender: (r: RenderReport) => void,
   ) {
-    this.renderer = new WebGLRenderer({ canvas, antialias: true, alpha: false });
+    // Ask for the context ourselves: without WebGL 2 this throws a clear error for the view's
+    // notice, instead of three.js logging a console error first.
+    const context = canvas.getContext('webgl2', {
+      antialias: true,
+      alpha: false,
+      depth: true,
+      stencil: false,
+      premultipliedAlpha: true,
+      preserveDrawingBuffer: false,
+    });
+    if (!context) throw new Error('WebGL 2 is not available');
+    this.renderer = new WebGLRenderer({ canvas, context, antialias: true, alpha: false });
     this.renderer.setClearColor(new Color(PAGE_BACKGROUND), 1);
     this.scene.add(new HemisphereLight(0xffffff, 0x8a8a8a, 2.4));
     const sun = new DirectionalLight(0xffffff, 1.6);
@@ -330,7 +341,7 @@ export class SceneRenderer {
   private arrow(p: V3, u: V3, l: number, colour: string, dashedShaft = false): void {
     const neck = add(p, scale(u, l * 0.8));
     if (dashedShaft) this.dashed(p, neck, colour, 2, 6);
-    else this.tube(p, neck, colour, 2.4);
+    else this.tube(p, neck, colour, 3);
     const head = new Mesh(this.geo.cone, this.mat('basic', colour));
     const hl = l * 0.2;
     head.position.set(neck.x + (u.x * hl) / 2, neck.y + (u.y * hl) / 2, neck.z + (u.z * hl) / 2);
@@ -371,11 +382,11 @@ export class SceneRenderer {
 
     // The ray: solid for t ≥ 0, dashed for t < 0, the [tMin, tMax] window as a wide band.
     if (tFar > 0 && isFiniteV(o) && isFiniteV(dir)) {
-      this.tube(o, at(tFar), STATE_COLOURS.ray, 2.2);
-      this.dashed(at(-tBack), o, STATE_COLOURS.ray, 2.2, 14);
+      this.tube(o, at(tFar), STATE_COLOURS.ray, 2);
+      this.dashed(at(-tBack), o, STATE_COLOURS.ray, 2, 14);
       const lo = Math.max(model.tMin, -tBack);
       const hi = Math.min(model.tMax, tFar);
-      if (lo < hi) this.tube(at(lo), at(hi), TERM_COLOURS.t, 9, 0.3);
+      if (lo < hi) this.tube(at(lo), at(hi), TERM_COLOURS.t, 7, 0.3);
       const wlabel =
         model.tMax === Infinity
           ? `window [${model.tMin === 0 ? '0' : 'tMin'}, ∞)`
@@ -397,7 +408,7 @@ export class SceneRenderer {
       this.buildTicks(model, at, -tBack, tFar, b);
     }
 
-    // Hits and roots, with their normals.
+    // Hits and roots with their normals; a 'miss' marker's normal is a wrong one (dashed, red).
     const ts = formatDistinct(model.markers.map((m) => m.t));
     const nl = normalLength(b) * 0.85;
     model.markers.forEach((m, i) => {
@@ -408,28 +419,30 @@ export class SceneRenderer {
           : m.kind === 'miss'
             ? STATE_COLOURS.miss
             : TERM_COLOURS.t;
-      if (m.kind !== 'probe') this.dot(m.point, colour, m.kind === 'hit' ? 13 : 10);
-      const text = Number.isFinite(m.t) ? `${m.label}  t = ${ts[i]}` : m.label;
-      this.labels.push({ text, anchor: m.point, colour, cls: 'marker' });
       const n = m.normal && normalize(m.normal);
-      if (n) this.arrow(m.point, n, nl, TERM_COLOURS.n);
-      const wrong = m.wrongNormal && normalize(m.wrongNormal);
-      if (wrong) {
-        this.arrow(m.point, wrong, nl, STATE_COLOURS.miss, true);
+      if (n && m.kind === 'miss') {
+        this.arrow(m.point, n, nl, STATE_COLOURS.miss, true);
         this.labels.push({
-          text: 'M·n (wrong)',
-          anchor: add(m.point, scale(wrong, nl)),
-          colour: STATE_COLOURS.miss,
+          text: m.label,
+          anchor: add(m.point, scale(n, nl)),
+          colour,
           cls: 'note',
         });
+        return;
       }
-      if (n)
+      if (m.kind !== 'probe') this.dot(m.point, colour, m.kind === 'hit' ? 13 : 10);
+      const withT = Number.isFinite(m.t) && m.kind !== 'probe';
+      const text = withT ? `${m.label}  t = ${ts[i]}` : m.label;
+      this.labels.push({ text, anchor: m.point, colour, cls: 'marker' });
+      if (n) {
+        this.arrow(m.point, n, nl, TERM_COLOURS.n);
         this.labels.push({
           text: 'normal',
           anchor: add(m.point, scale(n, nl)),
           colour: TERM_COLOURS.n,
           cls: 'note',
         });
+      }
     });
 
     if (model.geometric) this.buildGeometric(model, at);
@@ -468,12 +481,8 @@ export class SceneRenderer {
     if (!n || !isFiniteV(plane.point)) return;
     const hit = model.markers.find((m) => m.kind === 'hit');
     const group = new Group();
-    if (model.matrix) {
-      group.matrixAutoUpdate = false;
-      group.matrix.copy(new Matrix4().fromArray([...model.matrix]));
-    }
-    // Centred on the hit (world space only), large enough to hold P₀ as well.
-    const centre = !model.matrix && hit && isFiniteV(hit.point) ? hit.point : plane.point;
+    // Centred on the hit, large enough to hold P₀ as well.
+    const centre = hit && isFiniteV(hit.point) ? hit.point : plane.point;
     const hs = Math.max(b.radius * 0.8, len(sub(plane.point, centre)) * 1.2);
     const q = new Quaternion().setFromUnitVectors(new Vector3(0, 0, 1), new Vector3(n.x, n.y, n.z));
     const surf = new Mesh(this.geo.square, this.mat('basic', TERM_COLOURS.P0, 0.1));
@@ -486,17 +495,16 @@ export class SceneRenderer {
       group.add(m);
     }
     this.content.add(group);
-    if (!model.matrix) {
-      const l = normalLength(b);
-      this.arrow(plane.point, n, l, TERM_COLOURS.n);
-      this.dot(plane.point, TERM_COLOURS.P0, 8);
-      this.labels.push({
-        text: 'plane',
-        anchor: add(centre, scale(anyPerpendicular(n) ?? v3(1, 0, 0), hs * 0.9)),
-        colour: TERM_COLOURS.P0,
-        cls: 'note',
-      });
-    }
+    this.arrow(plane.point, n, normalLength(b), TERM_COLOURS.n);
+    this.dot(plane.point, TERM_COLOURS.P0, 8);
+    this.labels.push({
+      text: 'plane',
+      anchor: add(centre, scale(anyPerpendicular(n) ?? v3(1, 0, 0), hs * 0.9)),
+      colour: TERM_COLOURS.P0,
+      cls: 'note',
+    });
+    if (model.kind === 'transform')
+      this.labels.push({ text: 'P₀', anchor: plane.point, colour: TERM_COLOURS.P0, cls: 'handle' });
   }
 
   private buildSphere(model: ViewModel): void {
@@ -560,7 +568,8 @@ export class SceneRenderer {
     this.handles = [];
     if (!this.model) return;
     const right = this.cameraAxes().right;
-    for (const h of handlesFor(this.model, this.bounds, right)) {
+    this.handles = handlesFor(this.model, this.bounds, right);
+    for (const h of this.handles) {
       const halo = new Mesh(this.geo.ball, this.mat('overlay', PAGE_BACKGROUND));
       const core = new Mesh(this.geo.ball, this.mat('overlay', TERM_COLOURS[h.term]));
       halo.renderOrder = 9;
