@@ -33,6 +33,8 @@ pub trait Float:
     const ONE: Self;
     /// `+∞`.
     const INFINITY: Self;
+    /// Not a number.
+    const NAN: Self;
     /// Machine epsilon, 2^(1 − p).
     const EPSILON: Self;
     /// Largest exponent of a finite value (1023 or 127).
@@ -68,6 +70,7 @@ macro_rules! impl_float {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
             const INFINITY: Self = <$t>::INFINITY;
+            const NAN: Self = <$t>::NAN;
             const EPSILON: Self = <$t>::EPSILON;
             const MAX_EXP: i32 = <$t>::MAX_EXP - 1;
             const MIN_EXP: i32 = <$t>::MIN_EXP - 1;
@@ -130,6 +133,18 @@ macro_rules! impl_float {
 impl_float!(f64, u64, libm::sqrt);
 impl_float!(f32, u32, libm::sqrtf);
 
+/// The exponent to rescale by when `m`, a largest magnitude, lies outside [2^-limit, 2^limit]
+/// (so that m·2^-e is near 1), else 0: inside the band the caller's products cannot overflow or
+/// underflow, and skipping the (exact) rescaling keeps the common path to plain arithmetic.
+#[inline]
+pub(crate) fn rescale_exponent<F: Float>(m: F, limit: i32) -> i32 {
+    if m > F::ONE.scale2(limit) || m < F::ONE.scale2(-limit) {
+        m.exponent()
+    } else {
+        0
+    }
+}
+
 /// The exact value 2^e, for `MIN_EXP ≤ e ≤ MAX_EXP` (a normal number).
 #[inline]
 fn pow2<F: Float + FromBits>(e: i32) -> F {
@@ -161,6 +176,9 @@ impl FromBits for f32 {
 #[inline]
 fn scale2_steps<F: Float + FromBits>(x: F, n: i32) -> F {
     let (max, min) = (F::MAX_EXP, F::MIN_EXP);
+    if n == 0 {
+        return x; // the common case: nothing was rescaled
+    }
     let mut y = x;
     let mut n = n;
     if n > max {

@@ -6,10 +6,12 @@
 //! - `t` is in units of |direction|: R(t) = origin + t·direction, and the direction need not
 //!   be unit. The hit is the smallest root with `t_min ≤ t ≤ t_max` (a closed [`Range`],
 //!   by default [0, +∞]).
-//! - A miss keeps its [`Reason`]; the functions never panic, and invalid input (non-finite
+//! - A miss keeps its [`Reason`]; the intersect functions never panic, and invalid input (non-finite
 //!   numbers, a zero direction or normal, radius ≤ 0, a bad range) is
 //!   [`Reason::InvalidInput`], never a hit with a non-finite `t`.
 //! - Generic over [`Float`]: `f32` (as a GPU computes) and `f64`.
+//! - Batch twins over structure-of-arrays slices ([`intersect_sphere_batch`],
+//!   [`intersect_plane_batch`]) run the same kernels.
 //! - `#![no_std]`, no allocation; the one dependency is `libm` for `sqrt`.
 //!
 //! ```
@@ -29,12 +31,16 @@
 #![no_std]
 #![warn(missing_docs)]
 
+mod batch;
 mod float;
 mod plane;
 mod primitives;
 mod sphere;
 mod vec3;
 
+pub use batch::{
+    BatchLengthError, BatchOut, RayBatch, intersect_plane_batch, intersect_sphere_batch,
+};
 pub use float::Float;
 pub use plane::intersect_ray_plane;
 pub use primitives::{InputError, Intersection, Plane, Range, Ray, Reason, Sphere};

@@ -1,5 +1,7 @@
 //! Ray–plane: t = n·(P₀ − O) / (n·D), with an exact zero test on the denominator.
 
+use crate::float::rescale_exponent;
+use crate::vec3::square_limit;
 use crate::{Float, Intersection, Plane, Range, Ray, Reason, Vec3};
 
 /// Intersects `ray` with `plane`, keeping only a `t` in the closed `range`.
@@ -96,11 +98,6 @@ pub(crate) fn difference<F: Float>(a: Vec3<F>, b: Vec3<F>) -> (Vec3<F>, i32) {
 /// vector is left alone, so ordinary inputs compute exactly the textbook expression.
 #[inline]
 fn tame<F: Float>(v: Vec3<F>) -> (Vec3<F>, i32) {
-    let safe = (F::MAX_EXP - 7) / 2;
-    let e = v.max_abs().exponent();
-    if (-safe..=safe).contains(&e) {
-        (v, 0)
-    } else {
-        (v.scale2(-e), e)
-    }
+    let e = rescale_exponent(v.max_abs(), square_limit::<F>());
+    (v.scale2(-e), e)
 }

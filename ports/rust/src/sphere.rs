@@ -1,6 +1,7 @@
 //! Ray–sphere: the Ray Tracing Gems (ch. 7, Haines, Günther, Akenine-Möller) discriminant
 //! with the numerically stable pair of roots.
 
+use crate::float::rescale_exponent;
 use crate::plane::difference;
 use crate::{Float, Intersection, Range, Ray, Reason, Sphere};
 
@@ -45,14 +46,16 @@ pub fn intersect_ray_sphere<F: Float>(
     if ray.validate().is_err() || sphere.validate().is_err() || range.validate().is_err() {
         return Intersection::Miss(Reason::InvalidInput);
     }
-    // Work at a scale where |D|∞ and max(|L|∞, r) lie in [1, 2): every step below is then
-    // the unscaled one times an exact power of two, so no rounding changes, and no square
-    // overflows or underflows. t in the caller's units is t·2^(e_s − e_d).
-    let e_d = ray.direction.max_abs().exponent();
+    // |D|∞ and max(|L|∞, r) outside 2^±(MAX_EXP/5) are rescaled to near 1 by exact powers of
+    // two: every step below is then the unscaled one times a power of two (no rounding
+    // changes), and no product of up to four of them overflows or underflows. t in the
+    // caller's units is t·2^(e_s − e_d).
+    let limit = F::MAX_EXP / 5;
+    let e_d = rescale_exponent(ray.direction.max_abs(), limit);
     let d = ray.direction.scale2(-e_d);
     let (l, e_l) = difference(ray.origin, sphere.center);
     let r = sphere.radius.scale2(-e_l);
-    let e_s = l.max_abs().max(r).exponent();
+    let e_s = rescale_exponent(l.max_abs().max(r), limit);
     let (l, r) = (l.scale2(-e_s), r.scale2(-e_s));
     let e_s = e_s + e_l;
 
@@ -63,7 +66,7 @@ pub fn intersect_ray_sphere<F: Float>(
     let h = l - d * (half_b / a);
     // A tiny sphere far away has r and h ≪ |L|: rescale them once more so r² and |h|² do not
     // underflow (m is a power of two with Δ' = 4^e_m·disc, so √Δ' = 2^e_m·√disc exactly).
-    let e_m = h.max_abs().max(r).exponent();
+    let e_m = rescale_exponent(h.max_abs().max(r), limit);
     let (h, r) = (h.scale2(-e_m), r.scale2(-e_m));
     let disc = a * (r * r - h.dot(h));
     if disc < F::ZERO {

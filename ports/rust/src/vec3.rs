@@ -3,6 +3,13 @@
 use core::ops::{Add, Mul, Neg, Sub};
 
 use crate::Float;
+use crate::float::rescale_exponent;
+
+/// Magnitudes up to 2^±this can be squared and summed in threes without overflow or underflow.
+#[inline]
+pub(crate) fn square_limit<F: Float>() -> i32 {
+    (F::MAX_EXP - 7) / 2
+}
 
 /// A point or a direction in 3D.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -48,8 +55,8 @@ impl<F: Float> Vec3<F> {
 
     /// The Euclidean length, without overflow or underflow for any finite vector.
     pub fn length(self) -> F {
-        let e = self.max_abs().exponent();
-        // Scaled by a power of two, the squares sit near 1 and cannot overflow or vanish.
+        // Far from 1, a power-of-two rescaling puts the squares near 1 (exactly: no rounding).
+        let e = rescale_exponent(self.max_abs(), square_limit::<F>());
         let v = self.scale2(-e);
         v.dot(v).sqrt().scale2(e)
     }
@@ -60,7 +67,7 @@ impl<F: Float> Vec3<F> {
         if self.is_zero() {
             return self;
         }
-        let v = self.scale2(-self.max_abs().exponent());
+        let v = self.scale2(-rescale_exponent(self.max_abs(), square_limit::<F>()));
         let len = v.dot(v).sqrt();
         Self::new(v.x / len, v.y / len, v.z / len)
     }
@@ -68,6 +75,9 @@ impl<F: Float> Vec3<F> {
     /// Each component times 2^n, exactly (barring overflow or underflow).
     #[inline]
     pub fn scale2(self, n: i32) -> Self {
+        if n == 0 {
+            return self;
+        }
         Self::new(self.x.scale2(n), self.y.scale2(n), self.z.scale2(n))
     }
 }

@@ -451,6 +451,26 @@ fn sphere_extreme_magnitudes_are_exact_in_f64() {
 }
 
 #[test]
+fn sphere_extreme_magnitudes_for_f32_are_rescaled_not_overflowed() {
+    // a·r² would be 1e60 or 1e-60 unscaled, far outside f32.
+    for (s, sd) in [(1e15, 1e-15), (1e-15, 1e15), (1e15, 1e15), (1e-15, 1e-15)] {
+        let r = intersect_ray_sphere(
+            ray::<f32>([0., 0., -5. * s], [0., 0., sd]),
+            sphere([0., 0., 0.], s),
+            all(),
+        );
+        let (t, point, normal, front) = hit(r);
+        close(t.to_f64(), 4. * s / sd, 1e-6 * s / sd);
+        close(point.z.to_f64(), -s, 1e-6 * s);
+        assert_eq!(
+            (normal, front),
+            (v(0., 0., -1.), true),
+            "scale {s}, |D| {sd}"
+        );
+    }
+}
+
+#[test]
 fn sphere_tiny_and_far_in_f64_neither_underflows_to_a_hit_nor_to_a_miss() {
     // r = 1e-150 at 1e150: r² and |h|² would underflow at the scale of |L|.
     let c = [0., 0., 1e150];
@@ -529,4 +549,105 @@ fn reasons_carry_the_shared_codes_and_names() {
     assert_eq!((hit.code(), hit.is_hit(), hit.reason()), (0, true, None));
     let miss = Intersection::<f64>::Miss(Reason::Beyond);
     assert_eq!((miss.code(), miss.is_hit(), miss.t()), (5, false, None));
+}
+
+// ---- batch --------------------------------------------------------------------------------
+
+both!(batch_kernels_match_the_single_ray_kernels, {
+    // Hit, behind, parallel or no-real-roots, invalid: one ray of each kind.
+    let ox = [0., 0., 0., f64::NAN].map(F::from_f64);
+    let oy = [0., 0., 5., 0.].map(F::from_f64);
+    let oz = [-5., 5., -5., 0.].map(F::from_f64);
+    let dx = [0., 0., 1., 0.].map(F::from_f64);
+    let dy = [0., 0., 0., 0.].map(F::from_f64);
+    let dz = [1., 1., 0., 1.].map(F::from_f64);
+    let rays = rayhit::RayBatch {
+        ox: &ox,
+        oy: &oy,
+        oz: &oz,
+        dx: &dx,
+        dy: &dy,
+        dz: &dz,
+    };
+    let s = sphere::<F>([0., 0., 0.], 1.);
+    let p = plane::<F>([0., 0., 1.], [0., 0., 1.]);
+    for primitive in ["sphere", "plane"] {
+        let (mut t, mut code) = ([F::ZERO; 4], [9u8; 4]);
+        let out = rayhit::BatchOut {
+            t: &mut t,
+            code: &mut code,
+        };
+        let hits = match primitive {
+            "sphere" => rayhit::intersect_sphere_batch(&rays, s, all(), out),
+            _ => rayhit::intersect_plane_batch(&rays, p, all(), out),
+        };
+        let mut want_hits = 0;
+        for i in 0..4 {
+            let ray = Ray::new(
+                Vec3::new(ox[i], oy[i], oz[i]),
+                Vec3::new(dx[i], dy[i], dz[i]),
+            );
+            let one = match primitive {
+                "sphere" => intersect_ray_sphere(ray, s, all()),
+                _ => intersect_ray_plane(ray, p, all()),
+            };
+            assert_eq!(code[i], one.code(), "{primitive} ray {i}");
+            match one.t() {
+                Some(t_one) => {
+                    want_hits += 1;
+                    assert_eq!(t[i], t_one, "{primitive} ray {i}");
+                }
+                None => assert!(t[i].is_nan(), "{primitive} ray {i}: a miss writes NaN"),
+            }
+        }
+        assert_eq!(hits, Ok(want_hits));
+    }
+});
+
+#[test]
+fn batch_rejects_mismatched_lengths_and_writes_nothing() {
+    let (a3, a2) = ([0.0f64; 3], [0.0f64; 2]);
+    let rays = rayhit::RayBatch {
+        ox: &a3,
+        oy: &a3,
+        oz: &a3,
+        dx: &a3,
+        dy: &a3,
+        dz: &a2,
+    };
+    let (mut t, mut code) = ([7.0; 3], [9u8; 3]);
+    let s = sphere::<f64>([0., 0., 0.], 1.);
+    let err = rayhit::intersect_sphere_batch(
+        &rays,
+        s,
+        all(),
+        rayhit::BatchOut {
+            t: &mut t,
+            code: &mut code,
+        },
+    );
+    assert_eq!(
+        err,
+        Err(rayhit::BatchLengthError {
+            field: "rays.dz",
+            len: 2,
+            needed: 3
+        })
+    );
+    assert_eq!((t, code), ([7.0; 3], [9; 3]));
+    let rays = rayhit::RayBatch { dz: &a3, ..rays };
+    let mut short = [0u8; 2];
+    let err = rayhit::intersect_sphere_batch(
+        &rays,
+        s,
+        all(),
+        rayhit::BatchOut {
+            t: &mut t,
+            code: &mut short,
+        },
+    );
+    assert_eq!(
+        err.unwrap_err().to_string(),
+        "out.code has length 2, needs 3"
+    );
 }

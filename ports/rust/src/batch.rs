@@ -1,0 +1,152 @@
+//! Many rays against one primitive, structure of arrays in and out, no allocation: the shape
+//! of the library's typed-array batch kernels, built on the same single kernel per primitive.
+
+use core::fmt;
+
+use crate::{Float, Intersection, Plane, Range, Ray, Sphere, Vec3};
+use crate::{intersect_ray_plane, intersect_ray_sphere};
+
+/// Rays as a structure of arrays: ray `i` is origin `(ox[i], oy[i], oz[i])`, direction
+/// `(dx[i], dy[i], dz[i])`. All six slices must have the same length.
+#[derive(Clone, Copy, Debug)]
+pub struct RayBatch<'a, F> {
+    /// Origin x components.
+    pub ox: &'a [F],
+    /// Origin y components.
+    pub oy: &'a [F],
+    /// Origin z components.
+    pub oz: &'a [F],
+    /// Direction x components.
+    pub dx: &'a [F],
+    /// Direction y components.
+    pub dy: &'a [F],
+    /// Direction z components.
+    pub dz: &'a [F],
+}
+
+/// Where a batch writes: `t[i]` (`NaN` on a miss) and `code[i]`, the shared result code
+/// (0 = hit, else the [`Reason`](crate::Reason) code). Both at least as long as the rays.
+#[derive(Debug)]
+pub struct BatchOut<'a, F> {
+    /// The hit's t per ray, `NaN` for a miss.
+    pub t: &'a mut [F],
+    /// The result code per ray.
+    pub code: &'a mut [u8],
+}
+
+/// A batch whose slices do not fit together; nothing was written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BatchLengthError {
+    /// The slice that does not fit, e.g. `"rays.dz"` or `"out.t"`.
+    pub field: &'static str,
+    /// Its length.
+    pub len: usize,
+    /// The length it needs (the number of rays, `ox.len()`).
+    pub needed: usize,
+}
+
+impl fmt::Display for BatchLengthError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} has length {}, needs {}",
+            self.field, self.len, self.needed
+        )
+    }
+}
+
+impl core::error::Error for BatchLengthError {}
+
+impl<F: Float> RayBatch<'_, F> {
+    /// The number of rays, or the first slice whose length differs from `ox`'s.
+    fn checked_len(&self, out: &BatchOut<'_, F>) -> Result<usize, BatchLengthError> {
+        let n = self.ox.len();
+        let fields = [
+            ("rays.oy", self.oy.len(), false),
+            ("rays.oz", self.oz.len(), false),
+            ("rays.dx", self.dx.len(), false),
+            ("rays.dy", self.dy.len(), false),
+            ("rays.dz", self.dz.len(), false),
+            ("out.t", out.t.len(), true),
+            ("out.code", out.code.len(), true),
+        ];
+        for (field, len, at_least) in fields {
+            if len < n || (len > n && !at_least) {
+                return Err(BatchLengthError {
+                    field,
+                    len,
+                    needed: n,
+                });
+            }
+        }
+        Ok(n)
+    }
+
+    /// Ray `i`.
+    #[inline]
+    fn ray(&self, i: usize) -> Ray<F> {
+        Ray::new(
+            Vec3::new(self.ox[i], self.oy[i], self.oz[i]),
+            Vec3::new(self.dx[i], self.dy[i], self.dz[i]),
+        )
+    }
+}
+
+/// Runs `kernel` on every ray, writing t and the code; returns the number of hits.
+fn run<F: Float>(
+    rays: &RayBatch<'_, F>,
+    out: &mut BatchOut<'_, F>,
+    kernel: impl Fn(Ray<F>) -> Intersection<F>,
+) -> Result<usize, BatchLengthError> {
+    let n = rays.checked_len(out)?;
+    let mut hits = 0;
+    for i in 0..n {
+        let result = kernel(rays.ray(i));
+        out.code[i] = result.code();
+        out.t[i] = match result.t() {
+            Some(t) => {
+                hits += 1;
+                t
+            }
+            None => F::NAN, // no hit has this t
+        };
+    }
+    Ok(hits)
+}
+
+/// [`intersect_ray_sphere`] for every ray of the batch: writes `out.t` and `out.code`, returns
+/// the number of hits, or an error (and writes nothing) if the slice lengths do not fit.
+///
+/// ```
+/// use rayhit::{intersect_sphere_batch, BatchOut, Range, RayBatch, Sphere, Vec3};
+///
+/// let (ox, oy, oz) = ([0.0f64, 0.0], [0.0, 5.0], [-5.0, -5.0]);
+/// let (dx, dy, dz) = ([0.0, 0.0], [0.0, 0.0], [1.0, 1.0]);
+/// let rays = RayBatch { ox: &ox, oy: &oy, oz: &oz, dx: &dx, dy: &dy, dz: &dz };
+/// let (mut t, mut code) = ([0.0; 2], [0u8; 2]);
+/// let sphere = Sphere::new(Vec3::new(0.0, 0.0, 0.0), 1.0);
+/// let hits = intersect_sphere_batch(&rays, sphere, Range::default(), BatchOut { t: &mut t, code: &mut code });
+/// assert_eq!(hits, Ok(1));
+/// assert_eq!((t[0], code), (4.0, [0, 3])); // the second ray passes 5 away: no-real-roots
+/// assert!(t[1].is_nan());
+/// ```
+pub fn intersect_sphere_batch<F: Float>(
+    rays: &RayBatch<'_, F>,
+    sphere: Sphere<F>,
+    range: Range<F>,
+    mut out: BatchOut<'_, F>,
+) -> Result<usize, BatchLengthError> {
+    run(rays, &mut out, |ray| {
+        intersect_ray_sphere(ray, sphere, range)
+    })
+}
+
+/// [`intersect_ray_plane`] for every ray of the batch, as [`intersect_sphere_batch`].
+pub fn intersect_plane_batch<F: Float>(
+    rays: &RayBatch<'_, F>,
+    plane: Plane<F>,
+    range: Range<F>,
+    mut out: BatchOut<'_, F>,
+) -> Result<usize, BatchLengthError> {
+    run(rays, &mut out, |ray| intersect_ray_plane(ray, plane, range))
+}
