@@ -167,6 +167,7 @@ static inline rh_result rh_intersect_ray_plane(rh_ray ray, rh_plane plane, doubl
     res.t = t;
     res.point = rh__v3(ray.origin.x + t * ray.direction.x, ray.origin.y + t * ray.direction.y,
                        ray.origin.z + t * ray.direction.z);
+    if (!rh__finite3(res.point)) return rh__miss(RH_INVALID_INPUT); /* a hit past 1.8e308: beyond the supported range */
     len = sqrt(rh__dot(n, n));
     res.normal = rh__v3(n.x / len, n.y / len, n.z / len);
     res.front_face = denom < 0.0; /* dot(D, normal) has the sign of dot(D, n) */
@@ -242,6 +243,7 @@ static inline rh_result rh_intersect_ray_sphere(rh_ray ray, rh_sphere sphere, do
     res.t = t;
     res.point = rh__v3(ray.origin.x + t * ray.direction.x, ray.origin.y + t * ray.direction.y,
                        ray.origin.z + t * ray.direction.z);
+    if (!rh__finite3(res.point)) return rh__miss(RH_INVALID_INPUT); /* a hit past 1.8e308: beyond the supported range */
     /* the outward normal (L + tD)/r = (f ± (√disc/a)·D)/r: from the accurate offset f, not from
      * L + tD, which cancels to nothing for a sphere far smaller than its distance */
     h = (double)side * sqrtDiscS / a;
@@ -330,6 +332,7 @@ static inline rh_result_f rh_intersect_ray_plane_f(rh_ray_f ray, rh_plane_f plan
     res.t = t;
     res.point = rh__v3f(ray.origin.x + t * ray.direction.x, ray.origin.y + t * ray.direction.y,
                         ray.origin.z + t * ray.direction.z);
+    if (!rh__finite3f(res.point)) return rh__missf(RH_INVALID_INPUT); /* a hit past the format's range */
     len = sqrtf(rh__dotf(n, n));
     res.normal = rh__v3f(n.x / len, n.y / len, n.z / len);
     res.front_face = denom < 0.0f;
@@ -396,6 +399,7 @@ static inline rh_result_f rh_intersect_ray_sphere_f(rh_ray_f ray, rh_sphere_f sp
     res.t = t;
     res.point = rh__v3f(ray.origin.x + t * ray.direction.x, ray.origin.y + t * ray.direction.y,
                         ray.origin.z + t * ray.direction.z);
+    if (!rh__finite3f(res.point)) return rh__missf(RH_INVALID_INPUT); /* a hit past the format's range */
     h = (float)side * sqrtDiscS / a;
     res.normal = rh__v3f((f.x + h * D.x) / rs, (f.y + h * D.y) / rs, (f.z + h * D.z) / rs);
     res.front_face = rh__dotf(D, res.normal) < 0.0f;

@@ -183,6 +183,47 @@ static void plane_properties(long n)
     }
 }
 
+/* Any bit pattern as a double: NaN, ±inf, subnormals, ±1.8e308 and everything between. */
+static double any_double(void)
+{
+    unsigned long long bits = next_u64();
+    double x;
+    memcpy(&x, &bits, sizeof x);
+    return x;
+}
+
+static rh_vec3 any_vec(void) { rh_vec3 v; v.x = any_double(); v.y = any_double(); v.z = any_double(); return v; }
+
+static int finite_hit(const rh_result *h)
+{
+    return isfinite(h->t) && isfinite(h->point.x) && isfinite(h->point.y) && isfinite(h->point.z) &&
+           isfinite(h->normal.x) && isfinite(h->normal.y) && isfinite(h->normal.z);
+}
+
+/* Hostile input: never a crash or a sanitizer report, never a hit with a non-finite number or
+ * outside its range, and a NaN anywhere is invalid-input. */
+static void hostile_properties(long n)
+{
+    long i;
+    for (i = 0; i < n; i++) {
+        rh_ray ray;
+        rh_sphere s;
+        rh_plane p;
+        rh_result a, b;
+        double t_min = any_double(), t_max = any_double();
+        if (i % 4 == 0) { t_min = 0; t_max = INFINITY; }
+        ray.origin = any_vec(); ray.direction = any_vec();
+        s.center = any_vec(); s.radius = any_double();
+        p.point = s.center; p.normal = any_vec();
+        a = rh_intersect_ray_sphere(ray, s, t_min, t_max);
+        b = rh_intersect_ray_plane(ray, p, t_min, t_max);
+        check(!a.hit || (finite_hit(&a) && a.t >= t_min && a.t <= t_max), "hostile: a sphere hit is finite and in range", i);
+        check(!b.hit || (finite_hit(&b) && b.t >= t_min && b.t <= t_max), "hostile: a plane hit is finite and in range", i);
+        if (isnan(ray.origin.x) || isnan(s.radius) || isnan(t_min))
+            check(a.reason == RH_INVALID_INPUT, "hostile: NaN is invalid-input", i);
+    }
+}
+
 int main(int argc, char **argv)
 {
     unsigned long long seed = argc > 1 ? strtoull(argv[1], NULL, 10) : (unsigned long long)time(NULL);
@@ -191,6 +232,7 @@ int main(int argc, char **argv)
     state = seed;
     sphere_properties(n);
     plane_properties(n);
+    hostile_properties(n);
     printf("properties: %ld passed, %ld failed\n", passed, failed);
     return failed != 0;
 }

@@ -202,6 +202,10 @@ static void invalid_cases(void)
     check(rh_intersect_ray_plane(ray(v(0, 0, -1.5e308), v(0, 0, 1)), plane(v(0, 0, 1.5e308), v(0, 0, 1)), 0, inf)
                   .reason == RH_INVALID_INPUT,
           "invalid: P0 − O overflowing is invalid-input, never a hit");
+    check(rh_intersect_ray_plane(ray(v(0, 0, 0), v(0, 1.7650645341524988e275, 1.4182880966192912e16)),
+                                 plane(v(0, 0, -1.4445062632079126e49), v(0, 0, 53)), -1.0184857834251844e33, 0)
+                  .reason == RH_INVALID_INPUT,
+          "invalid: a hit whose point overflows (t·D = ∞) is invalid-input, never a hit at infinity");
     check(rh_reason_name(RH_HIT)[0] == 'h' && rh_reason_name(RH_INVALID_INPUT)[0] == 'i' &&
               rh_reason_name((rh_reason)7)[0] == 'u',
           "reason names follow the vectors' order");
