@@ -82,7 +82,8 @@ macro_rules! impl_float {
             }
             #[inline]
             fn abs(self) -> Self {
-                <$t>::abs(self)
+                // Clears the sign bit (core gained `abs` only recently; this needs Rust 1.20).
+                <$t>::from_bits(self.to_bits() & !(1 << (<$bits>::BITS - 1)))
             }
             #[inline]
             fn is_finite(self) -> bool {
@@ -94,7 +95,7 @@ macro_rules! impl_float {
             }
             #[inline]
             fn max(self, other: Self) -> Self {
-                <$t>::max(self, other)
+                if self >= other { self } else { other }
             }
             #[inline]
             fn exponent(self) -> i32 {
@@ -241,6 +242,15 @@ mod tests {
         assert_eq!(1.0f32.scale2(128), f32::INFINITY);
         assert_eq!(f32::MAX.scale2(-277), 1e-45);
         assert_eq!(f32::MAX.scale2(-280), 0.0);
+    }
+
+    #[test]
+    fn abs_and_max_follow_ieee_for_finite_values() {
+        assert_eq!(Float::abs(-2.5f64), 2.5);
+        assert!(Float::abs(-0.0f64).is_sign_positive());
+        assert_eq!(Float::abs(f32::NEG_INFINITY), f32::INFINITY);
+        assert_eq!(Float::max(-1.0f64, 3.0), 3.0);
+        assert_eq!(Float::max(3.0f32, -1.0), 3.0);
     }
 
     #[test]

@@ -14,9 +14,9 @@ use crate::{Float, Intersection, Range, Ray, Reason, Sphere};
 /// Returns the hit (`t`, `point`, the outward unit normal, `front_face = D·normal < 0`,
 /// so `false` from inside) or why not: `NoRealRoots` (Δ' < 0), `Behind` (both roots
 /// < t_min), `Beyond` (no root in range, some ≥ t_min), `InvalidInput` (non-finite numbers,
-/// zero direction, radius ≤ 0, bad range). A tangent ray hits at its double root. Inputs of
-/// any finite magnitude are handled (e.g. 1e-150 to 1e150 in `f64`) by exact power-of-two
-/// scaling, which changes no rounding.
+/// zero direction, radius ≤ 0, bad range). A tangent ray hits at its double root. Inputs far
+/// from 1 (1e-150 to 1e150 in `f64`, and beyond) are handled by exact power-of-two
+/// rescaling, which changes no rounding.
 ///
 /// ```
 /// use rayhit::{intersect_ray_sphere, Intersection, Range, Ray, Reason, Sphere, Vec3};
