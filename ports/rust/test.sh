@@ -16,6 +16,8 @@ cargo fmt --all --check
 cargo fmt --all --check "${nostd[@]}"
 echo "== rust: cargo clippy -D warnings"
 cargo clippy -j "$jobs" --locked --all-targets -- -D warnings
+echo "== rust: cargo doc (warnings are errors)"
+RUSTDOCFLAGS="-D warnings" cargo doc -j "$jobs" --locked --no-deps --quiet
 echo "== rust: no_std build (core only: a #![no_std] staticlib with its own panic handler)"
 cargo build -j "$jobs" --locked --no-default-features --lib
 CARGO_TARGET_DIR=target/nostd-check cargo clippy -j "$jobs" --locked "${nostd[@]}" -- -D warnings
