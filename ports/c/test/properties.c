@@ -85,8 +85,11 @@ static void sphere_properties(long n)
         back.direction.x = -ray.direction.x; back.direction.y = -ray.direction.y; back.direction.z = -ray.direction.z;
         hb = rh_intersect_ray_sphere(back, s, -inf, inf);
         hr = rh_intersect_ray_sphere(ray, s, -hb.t, -hb.t);
-        check(hb.hit && hr.hit && hr.t == -hb.t && hb.t <= -h.t,
-              "sphere: reversing the ray negates the roots (its first root is minus our last)", i);
+        /* with halfB = 0 both directions take the same branch, and t0 = q/a, t1 = c/q are then two
+         * formulas for ±sqrt(-c/a), equal in magnitude only to rounding */
+        if (halfB != 0)
+            check(hb.hit && hr.hit && hr.t == -hb.t && hb.t <= -h.t,
+                  "sphere: reversing the ray negates the roots (its first root is minus our last)", i);
 
         if (disc > 0) {
             /* t against the long-double roots; error bound 64 ulps of |L|/|D| (+r), growing as 1/√ρ */
@@ -221,6 +224,53 @@ static void hostile_properties(long n)
         check(!b.hit || (finite_hit(&b) && b.t >= t_min && b.t <= t_max), "hostile: a plane hit is finite and in range", i);
         if (isnan(ray.origin.x) || isnan(s.radius) || isnan(t_min))
             check(a.reason == RH_INVALID_INPUT, "hostile: NaN is invalid-input", i);
+        {
+            /* the same bits through the float kernels (the conversion rounds, overflowing to ±inf) */
+            rh_ray_f rf; rh_sphere_f sf; rh_plane_f pf; rh_result_f g, h;
+            float lo = (float)t_min, hi = (float)t_max;
+            rf.origin = tof(ray.origin); rf.direction = tof(ray.direction);
+            sf.center = tof(s.center); sf.radius = (float)s.radius;
+            pf.point = sf.center; pf.normal = tof(p.normal);
+            g = rh_intersect_ray_sphere_f(rf, sf, lo, hi);
+            h = rh_intersect_ray_plane_f(rf, pf, lo, hi);
+            check(!g.hit || (isfinite(g.t) && g.t >= lo && g.t <= hi && isfinite(g.point.x) && isfinite(g.normal.z)),
+                  "hostile: a float sphere hit is finite and in range", i);
+            check(!h.hit || (isfinite(h.t) && h.t >= lo && h.t <= hi && isfinite(h.point.y) && isfinite(h.normal.x)),
+                  "hostile: a float plane hit is finite and in range", i);
+        }
+    }
+}
+
+/* Float: rescaling an integer scene and its direction by powers of two changes t by exactly that
+ * power and the normal not at all, across the float kernels' rescaling window. */
+static void float_properties(long n)
+{
+    long i;
+    for (i = 0; i < n; i++) {
+        ivec O = rand_ivec(64), C = rand_ivec(64), D = rand_ivec(8), P = rand_ivec(64), N = rand_ivec(4);
+        long long r = rand_int(1, 64);
+        int eL = (int)rand_int(-50, 50), eD = (int)rand_int(-50, 50); /* t·2^(eL-eD) stays a normal float */
+        rh_ray_f ray, rays;
+        rh_sphere_f s, ss;
+        rh_plane_f p, ps;
+        rh_result_f a, b;
+        if (izero(D)) D.z = 1;
+        if (izero(N)) N.x = 1;
+        ray.origin = tof(scaled(O, 0)); ray.direction = tof(scaled(D, 0));
+        rays.origin = tof(scaled(O, eL)); rays.direction = tof(scaled(D, eD));
+        s.center = tof(scaled(C, 0)); s.radius = (float)r;
+        ss.center = tof(scaled(C, eL)); ss.radius = ldexpf((float)r, eL);
+        a = rh_intersect_ray_sphere_f(ray, s, -INFINITY, INFINITY);
+        b = rh_intersect_ray_sphere_f(rays, ss, -INFINITY, INFINITY);
+        check(a.reason == b.reason && (!a.hit || (b.t == ldexpf(a.t, eL - eD) && b.normal.x == a.normal.x &&
+                                                  b.normal.y == a.normal.y && b.normal.z == a.normal.z)),
+              "float sphere: scaling by 2^kL and 2^kD scales t by exactly 2^(kL-kD)", i);
+        p.point = tof(scaled(P, 0)); p.normal = tof(scaled(N, 0));
+        ps.point = tof(scaled(P, eL)); ps.normal = tof(scaled(N, eD));
+        a = rh_intersect_ray_plane_f(ray, p, -INFINITY, INFINITY);
+        b = rh_intersect_ray_plane_f(rays, ps, -INFINITY, INFINITY);
+        check(a.reason == b.reason && (!a.hit || b.t == ldexpf(a.t, eL - eD)),
+              "float plane: scaling the scene and the direction by powers of two scales t exactly", i);
     }
 }
 
@@ -233,6 +283,7 @@ int main(int argc, char **argv)
     sphere_properties(n);
     plane_properties(n);
     hostile_properties(n);
+    float_properties(n);
     printf("properties: %ld passed, %ld failed\n", passed, failed);
     return failed != 0;
 }
