@@ -167,7 +167,8 @@ static inline rh_result rh_intersect_ray_plane(rh_ray ray, rh_plane plane, doubl
     res.t = t;
     res.point = rh__v3(ray.origin.x + t * ray.direction.x, ray.origin.y + t * ray.direction.y,
                        ray.origin.z + t * ray.direction.z);
-    if (!rh__finite3(res.point)) return rh__miss(RH_INVALID_INPUT); /* a hit past 1.8e308: beyond the supported range */
+    /* a hit whose point lies past 1.8e308 is beyond the supported range, never a hit at infinity */
+    if (!rh__finite3(res.point)) return rh__miss(RH_INVALID_INPUT);
     len = sqrt(rh__dot(n, n));
     res.normal = rh__v3(n.x / len, n.y / len, n.z / len);
     res.front_face = denom < 0.0; /* dot(D, normal) has the sign of dot(D, n) */
@@ -243,7 +244,8 @@ static inline rh_result rh_intersect_ray_sphere(rh_ray ray, rh_sphere sphere, do
     res.t = t;
     res.point = rh__v3(ray.origin.x + t * ray.direction.x, ray.origin.y + t * ray.direction.y,
                        ray.origin.z + t * ray.direction.z);
-    if (!rh__finite3(res.point)) return rh__miss(RH_INVALID_INPUT); /* a hit past 1.8e308: beyond the supported range */
+    /* a hit whose point lies past 1.8e308 is beyond the supported range, never a hit at infinity */
+    if (!rh__finite3(res.point)) return rh__miss(RH_INVALID_INPUT);
     /* the outward normal (L + tD)/r = (f ± (√disc/a)·D)/r: from the accurate offset f, not from
      * L + tD, which cancels to nothing for a sphere far smaller than its distance */
     h = (double)side * sqrtDiscS / a;
@@ -270,7 +272,10 @@ static inline float rh__maxabs3f(rh_vec3f v)
 
 static inline int rh__ilog2f(float m) { int e; (void)frexpf(m, &e); return e - 1; }
 
-static inline rh_vec3f rh__ldexp3f(rh_vec3f v, int e) { return rh__v3f(ldexpf(v.x, e), ldexpf(v.y, e), ldexpf(v.z, e)); }
+static inline rh_vec3f rh__ldexp3f(rh_vec3f v, int e)
+{
+    return rh__v3f(ldexpf(v.x, e), ldexpf(v.y, e), ldexpf(v.z, e));
+}
 
 /* float's window: products of four window-sized numbers stay inside [2^-126, 2^128) */
 #define RH__WINF 0x1p24f
@@ -332,7 +337,7 @@ static inline rh_result_f rh_intersect_ray_plane_f(rh_ray_f ray, rh_plane_f plan
     res.t = t;
     res.point = rh__v3f(ray.origin.x + t * ray.direction.x, ray.origin.y + t * ray.direction.y,
                         ray.origin.z + t * ray.direction.z);
-    if (!rh__finite3f(res.point)) return rh__missf(RH_INVALID_INPUT); /* a hit past the format's range */
+    if (!rh__finite3f(res.point)) return rh__missf(RH_INVALID_INPUT);
     len = sqrtf(rh__dotf(n, n));
     res.normal = rh__v3f(n.x / len, n.y / len, n.z / len);
     res.front_face = denom < 0.0f;
@@ -399,7 +404,7 @@ static inline rh_result_f rh_intersect_ray_sphere_f(rh_ray_f ray, rh_sphere_f sp
     res.t = t;
     res.point = rh__v3f(ray.origin.x + t * ray.direction.x, ray.origin.y + t * ray.direction.y,
                         ray.origin.z + t * ray.direction.z);
-    if (!rh__finite3f(res.point)) return rh__missf(RH_INVALID_INPUT); /* a hit past the format's range */
+    if (!rh__finite3f(res.point)) return rh__missf(RH_INVALID_INPUT);
     h = (float)side * sqrtDiscS / a;
     res.normal = rh__v3f((f.x + h * D.x) / rs, (f.y + h * D.y) / rs, (f.z + h * D.z) / rs);
     res.front_face = rh__dotf(D, res.normal) < 0.0f;
