@@ -104,10 +104,24 @@ export function dot(a: readonly Dy[], b: readonly Dy[]): Dy {
   return s;
 }
 
+/** floor(log2(x)) for a finite x > 0, read from the bits (no transcendental rounding). */
+function exponentOf(x: number): number {
+  f64buf.setFloat64(0, x);
+  const bexp = (f64buf.getUint32(0) >>> 20) & 0x7ff;
+  if (bexp !== 0) return bexp - 1023;
+  return exponentOf(x * 2 ** 64) - 64; // subnormal
+}
+
 /** Number of bits of |n| (0 for 0). */
 export function bitlen(n: bigint): number {
   if (n < 0n) n = -n;
   if (n === 0n) return 0;
+  const approx = Number(n);
+  if (approx < 2 ** 1000) {
+    // Number(n) may round up to the next power of two: check the candidate exactly.
+    const b = exponentOf(approx) + 1;
+    return n >> BigInt(b - 1) === 0n ? b - 1 : b;
+  }
   const hex = n.toString(16);
   return (hex.length - 1) * 4 + (32 - Math.clz32(parseInt(hex[0]!, 16)));
 }
@@ -142,6 +156,12 @@ export function roundRational(num: bigint, den: bigint, e: number, fmt: Format):
 
 /** The exact dyadic rounded to the format. */
 export function roundDy(a: Dy, fmt: Format = F64): number {
+  // Fast path: a mantissa that fits the format and a normal result convert exactly.
+  if (a.m === 0n) return 0;
+  const bl = bitlen(a.m);
+  if (bl <= fmt.p && a.e + bl - 1 >= fmt.emin && a.e + bl - 1 <= fmt.emax && a.e >= -1074) {
+    return Number(a.m) * 2 ** a.e;
+  }
   return roundRational(a.m, 1n, a.e, fmt);
 }
 
@@ -171,7 +191,11 @@ export function quotRepresentable(a: Dy, b: Dy, fmt: Format = F64): boolean {
 export function isqrt(n: bigint): bigint {
   if (n < 0n) throw new RangeError('oracle: isqrt of a negative number');
   if (n < 2n) return n;
-  let x = 1n << BigInt((bitlen(n) + 1) >> 1);
+  // Start just above √n from a float estimate of the top bits, then Newton (monotone from above).
+  const bl = bitlen(n);
+  const k = Math.max(0, (bl - 100) >> 1);
+  const top = Number(n >> BigInt(2 * k));
+  let x = (BigInt(Math.ceil(Math.sqrt(top))) + 2n) << BigInt(k);
   for (;;) {
     const y = (x + n / x) >> 1n;
     if (y >= x) return x;
@@ -302,6 +326,11 @@ export interface PlaneIntermediate {
   readonly t?: number;
 }
 
+/** What to compute: `full` rounds t, point and normal; `t` skips point and normal (NaN). */
+export type Detail = 'full' | 't';
+
+const NAN3: V3 = [NaN, NaN, NaN];
+
 /** A root of the sphere quadratic: (−b' + s·√disc)/a, s = −1 for t0 and +1 for t1. */
 interface Root {
   readonly s: -1 | 1;
@@ -320,10 +349,13 @@ export interface SphereExact {
   readonly disc: Dy;
   readonly tMin: number;
   readonly tMax: number;
+  /** the (effective) input doubles, for tolerances */
+  readonly src: SphereInput;
 }
 
 export interface SphereSolution {
   readonly fmt: Format;
+  readonly detail?: Detail;
   readonly valid: boolean;
   readonly result: Result;
   readonly intermediate?: SphereIntermediate;
@@ -347,10 +379,13 @@ export interface PlaneExact {
   readonly numer: Dy;
   readonly tMin: number;
   readonly tMax: number;
+  /** the (effective) input doubles, for tolerances */
+  readonly src: PlaneInput;
 }
 
 export interface PlaneSolution {
   readonly fmt: Format;
+  readonly detail?: Detail;
   readonly valid: boolean;
   readonly result: Result;
   readonly intermediate?: PlaneIntermediate;
@@ -398,21 +433,51 @@ function rootLe(x: SphereExact, root: Root, m: number): boolean {
   return signSqrtExpr(neg(k), dyInt(root.s), x.disc) <= 0;
 }
 
+// Rounded roots, memoised per (b', disc) pair: classification, hit and intermediates share them.
+const rootMemo = new WeakMap<Dy, WeakMap<Dy, Map<string, number>>>();
+
 function rootValue(x: SphereExact, root: Root, fmt: Format): number {
-  return roundSqrtExpr(neg(x.halfB), dyInt(root.s), x.disc, x.a, fmt);
+  let byDisc = rootMemo.get(x.halfB);
+  if (!byDisc) rootMemo.set(x.halfB, (byDisc = new WeakMap()));
+  let m = byDisc.get(x.disc);
+  if (!m) byDisc.set(x.disc, (m = new Map()));
+  const key = `${root.s}${fmt.name}`;
+  let v = m.get(key);
+  if (v === undefined) {
+    v = roundSqrtExpr(neg(x.halfB), dyInt(root.s), x.disc, x.a, fmt);
+    m.set(key, v);
+  }
+  return v;
 }
 
-function norm3(v: readonly Dy[]): number {
-  return Math.sqrt(v.reduce((s, c) => s + roundDy(c) ** 2, 0));
+/** x·2^e exactly (two steps, so neither factor over- or underflows on its own). */
+function ldexp(x: number, e: number): number {
+  const e1 = Math.trunc(e / 2);
+  return x * 2 ** e1 * 2 ** (e - e1);
 }
 
-/** |v| as a double, robust to overflow of the squares. */
-function length3(v: readonly Dy[]): number {
-  const n = norm3(v);
-  if (Number.isFinite(n) && n > 1e-150) return n;
-  const big = v.reduce((mx, c) => Math.max(mx, Math.abs(roundDy(c))), 0);
-  if (big === 0) return 0;
-  return big * Math.hypot(...v.map((c) => roundDy(c) / big));
+/**
+ * |v| of a vector of doubles, rescaled by a power of two so the squares neither overflow nor
+ * underflow; only + × √ and exact scalings, so every platform gets the same bits.
+ */
+export function length3(v: readonly number[]): number {
+  const m = Math.max(...v.map(Math.abs));
+  if (m === 0 || !Number.isFinite(m)) return m;
+  const k = exponentOf(m);
+  const w = v.map((c) => ldexp(c, -k));
+  return ldexp(Math.sqrt(w.reduce((sum, c) => sum + c * c, 0)), k);
+}
+
+/** x/|v| without overflowing |v| (a direction near 1e308). */
+function divByLength(x: number, v: readonly number[]): number {
+  const m = Math.max(...v.map(Math.abs));
+  if (!(m > 2 ** 1000)) return x / length3(v);
+  return ldexp(x, -600) / length3(v.map((c) => ldexp(c, -600)));
+}
+
+/** Σ|a_i·b_i| in doubles: the scale of a dot product's rounding error. */
+function absDot(a: readonly number[], b: readonly number[]): number {
+  return a.reduce((sum, ai, i) => sum + Math.abs(ai * b[i]!), 0);
 }
 
 export function sphereExact(input: SphereInput): SphereExact | null {
@@ -429,12 +494,23 @@ export function sphereExact(input: SphereInput): SphereExact | null {
   const halfB = dot(D, L);
   const c = sub(dot(L, L), mul(r, r));
   const disc = sub(mul(halfB, halfB), mul(a, c));
-  return { O, D, C, r, L, a, halfB, c, disc, tMin, tMax };
+  return { O, D, C, r, L, a, halfB, c, disc, tMin, tMax, src: input };
 }
 
 /** The sphere hit at a root, every component computed exactly and then rounded. */
-function sphereHit(x: SphereExact, root: Root, fmt: Format): HitResult {
+function sphereHit(x: SphereExact, root: Root, fmt: Format, detail: Detail): HitResult {
   const t = rootValue(x, root, fmt);
+  const frontFace0 = root.s === -1 && x.disc.m > 0n;
+  if (detail === 't') {
+    return {
+      hit: true,
+      reason: 'hit',
+      t: clean(t),
+      point: NAN3,
+      normal: NAN3,
+      frontFace: frontFace0,
+    };
+  }
   const s = dyInt(root.s);
   // P_i = O_i + t·D_i = (a·O_i − b'·D_i + s·D_i·√disc) / a
   const point = x.O.map((o, i) =>
@@ -465,6 +541,7 @@ export function classifySphere(
   x: SphereExact,
   fmt: Format,
   discSign: -1 | 0 | 1 = sign(x.disc),
+  detail: Detail = 'full',
 ): { result: Result; chosen?: 't0' | 't1' } {
   if (discSign < 0) return { result: { hit: false, reason: 'no-real-roots' } };
   const xx = discSign === 0 && x.disc.m !== 0n ? { ...x, disc: ZERO } : x;
@@ -473,7 +550,7 @@ export function classifySphere(
   const pick = (root: Root, name: 't0' | 't1') => {
     // A root that rounds to ±∞ is not a hit (never a non-finite t); it lies past any finite t.
     if (!Number.isFinite(rootValue(xx, root, fmt))) return null;
-    return { result: sphereHit(xx, root, fmt), chosen: name };
+    return { result: sphereHit(xx, root, fmt, detail), chosen: name };
   };
   if (rootGe(xx, r0, x.tMin) && rootLe(xx, r0, x.tMax)) {
     const h = pick(r0, 't0');
@@ -490,11 +567,15 @@ export function classifySphere(
 }
 
 /** Solve ray–sphere exactly; `fmt` selects the output rounding (F32 also rounds the inputs). */
-export function solveSphere(input: SphereInput, fmt: Format = F64): SphereSolution {
+export function solveSphere(
+  input: SphereInput,
+  fmt: Format = F64,
+  detail: Detail = 'full',
+): SphereSolution {
   const inp = fmt === F32 ? toF32(input) : input;
   const x = sphereExact(inp);
   if (!x) return { fmt, valid: false, result: INVALID };
-  const { result, chosen } = classifySphere(x, fmt);
+  const { result, chosen } = classifySphere(x, fmt, sign(x.disc), detail);
   const dsign = sign(x.disc);
   const intermediate: SphereIntermediate = {
     a: roundDy(x.a, fmt),
@@ -507,16 +588,19 @@ export function solveSphere(input: SphereInput, fmt: Format = F64): SphereSoluti
   };
   const rsq = mul(x.r, x.r);
   const rho = roundQuot(x.disc, mul(x.a, rsq));
-  const scale = length3(x.L) + inp.radius;
+  const src = x.src;
+  const Lf = src.origin.map((o, i) => o - src.center[i]!);
+  const scale = length3(Lf) + inp.radius;
   return {
     fmt,
+    detail,
     valid: true,
     result,
     intermediate,
     ...(chosen ? { chosen } : {}),
     rho: clean(rho),
     scale,
-    dirLength: length3(x.D),
+    dirLength: length3(src.direction),
     exact: x,
   };
 }
@@ -535,7 +619,7 @@ export function planeExact(input: PlaneInput): PlaneExact | null {
     n,
     P.map((p, i) => sub(p, O[i]!)),
   );
-  return { O, D, P, n, denom, numer, tMin, tMax };
+  return { O, D, P, n, denom, numer, tMin, tMax, src: input };
 }
 
 /** t = numer/denom compared exactly with a bound m: sign(numer/denom − m). */
@@ -546,7 +630,7 @@ function planeCmp(x: PlaneExact, m: number): -1 | 0 | 1 {
   return (sign(x.denom) < 0 ? -s : s) as -1 | 0 | 1;
 }
 
-export function classifyPlane(x: PlaneExact, fmt: Format): Result {
+export function classifyPlane(x: PlaneExact, fmt: Format, detail: Detail = 'full'): Result {
   if (x.denom.m === 0n) {
     return { hit: false, reason: x.numer.m === 0n ? 'in-plane' : 'parallel' };
   }
@@ -555,6 +639,16 @@ export function classifyPlane(x: PlaneExact, fmt: Format): Result {
   if (!Number.isFinite(t)) return { hit: false, reason: 'parallel' };
   if (planeCmp(x, x.tMin) < 0) return { hit: false, reason: 'behind' };
   if (planeCmp(x, x.tMax) > 0) return { hit: false, reason: 'beyond' };
+  if (detail === 't') {
+    return {
+      hit: true,
+      reason: 'hit',
+      t: clean(t),
+      point: NAN3,
+      normal: NAN3,
+      frontFace: x.denom.m < 0n,
+    };
+  }
   // P_i = O_i + (numer/denom)·D_i = (denom·O_i + numer·D_i) / denom
   const point = x.O.map((o, i) =>
     roundQuot(add(mul(x.denom, o), mul(x.numer, x.D[i]!)), x.denom, fmt),
@@ -573,26 +667,31 @@ export function classifyPlane(x: PlaneExact, fmt: Format): Result {
 }
 
 /** Solve ray–plane exactly; `fmt` selects the output rounding (F32 also rounds the inputs). */
-export function solvePlane(input: PlaneInput, fmt: Format = F64): PlaneSolution {
+export function solvePlane(
+  input: PlaneInput,
+  fmt: Format = F64,
+  detail: Detail = 'full',
+): PlaneSolution {
   const inp = fmt === F32 ? toF32(input) : input;
   const x = planeExact(inp);
   if (!x) return { fmt, valid: false, result: INVALID };
-  const result = classifyPlane(x, fmt);
+  const result = classifyPlane(x, fmt, detail);
   const intermediate: PlaneIntermediate = {
     denom: clean(roundDy(x.denom, fmt)),
     numer: clean(roundDy(x.numer, fmt)),
     ...(x.denom.m !== 0n ? { t: clean(roundQuot(x.numer, x.denom, fmt)) } : {}),
   };
-  const nl = length3(x.n);
-  const dl = length3(x.D);
+  const nl = length3(inp.normal);
+  const dl = length3(inp.direction);
   const kappa = Math.abs(roundDy(x.denom)) / nl / dl;
   return {
     fmt,
+    detail,
     valid: true,
     result,
     intermediate,
     kappa,
-    scale: length3(x.O) + length3(x.P),
+    scale: length3(inp.origin) + length3(inp.point),
     dirLength: dl,
     exact: x,
   };
@@ -607,10 +706,7 @@ export function ulp(x: number, fmt: Format = F64): number {
   if (!Number.isFinite(ax)) return Infinity;
   const minQ = 2 ** (fmt.emin - fmt.p + 1);
   if (ax === 0) return minQ;
-  const e = Math.floor(Math.log2(ax));
-  // log2 can be off by one near powers of two; correct it.
-  const ee = 2 ** e > ax ? e - 1 : 2 ** (e + 1) <= ax ? e + 1 : e;
-  return Math.max(2 ** (Math.max(ee, fmt.emin) - fmt.p + 1), minQ);
+  return Math.max(2 ** (Math.max(exponentOf(ax), fmt.emin) - fmt.p + 1), minQ);
 }
 
 /** The unit roundoff 2^-p of the format. */
@@ -650,25 +746,21 @@ export function sphereTolerance(sol: SphereSolution): Tolerance {
   const band = sphereBandRho(sol);
   const rho = Math.abs(sol.rho!);
   // 64 ulps of the scale, widened as 1/√ρ near grazing (capped at ρ = 0 by the band).
-  const along = ULPS * ulp(S, fmt) + (r * band) / Math.sqrt(rho + band);
-  const dl = sol.dirLength!;
+  // r·B/√(ρ + B) written as √(64u·S·r)·√(B/(ρ + B)), which stays finite when B overflows.
+  const share = band === Infinity ? 1 : band / (rho + band);
+  const along = ULPS * ulp(S, fmt) + Math.sqrt(ULPS * u * S * r) * Math.sqrt(share);
   const t = sol.result.hit ? sol.result.t : 0;
-  const oMax = Math.max(...x.O.map((c) => Math.abs(roundDy(c))));
-  const dMax = Math.max(...x.D.map((c) => Math.abs(roundDy(c))));
+  const oMax = Math.max(...x.src.origin.map(Math.abs));
+  const dMax = Math.max(...x.src.direction.map(Math.abs));
   const point = along + 4 * ulp(oMax + Math.abs(t) * dMax, fmt);
   const normal = (point + 4 * ulp(S, fmt)) / r + 8 * u;
-  return { t: along / dl, point, normal, along };
-}
-
-/** Σ|a_i·b_i| for a 3-vector dot product, as a double: the scale of its rounding error. */
-function absDot(a: readonly Dy[], b: readonly Dy[]): number {
-  return a.reduce((s, ai, i) => s + Math.abs(roundDy(mul(ai, b[i]!))), 0);
+  return { t: divByLength(along, x.src.direction), point, normal, along };
 }
 
 /**
  * Per-case tolerance for a plane solution. First-order error of t = numer/denom:
  * |Δnumer| ≲ u·Σ|n_i|(|P_i| + |O_i|), |Δdenom| ≲ u·Σ|n_i·D_i|, so
- * along = 64·2u·(Σ|n_i|(|P_i| + |O_i|) + |t|·Σ|n_i·D_i|)·|D| / |n·D|
+ * along = 64·(2u·Σ|n_i|(|P_i| + |O_i|) + 4·2^-1074 + |t|·(2u·Σ|n_i·D_i| + 4·2^-1074))·|D| / |n·D|
  * — 64 ulps of the scale for a ray that meets the plane squarely, widening as the dot products
  * cancel (near-parallel with an inexact n·D).
  */
@@ -677,19 +769,25 @@ export function planeTolerance(sol: PlaneSolution): Tolerance {
   const fmt = sol.fmt;
   const u = unitRoundoff(fmt);
   const dl = sol.dirLength!;
-  const denom = Math.abs(roundDy(x.denom));
+  // A nonzero n·D that rounds to 0 still bounds t: floor it at the smallest subnormal.
+  const denom = x.denom.m === 0n ? 0 : Math.max(Math.abs(roundDy(x.denom)), Number.MIN_VALUE);
   const t = x.denom.m === 0n ? 0 : Math.abs(roundQuot(x.numer, x.denom));
-  const spread = x.n.reduce(
-    (s, ni, i) =>
-      s + Math.abs(roundDy(ni)) * (Math.abs(roundDy(x.P[i]!)) + Math.abs(roundDy(x.O[i]!))),
+  const { normal: n, point: P, origin: O, direction: D } = x.src;
+  const spread = n.reduce(
+    (sum, ni, i) => sum + Math.abs(ni) * (Math.abs(P[i]!) + Math.abs(O[i]!)),
     0,
   );
-  const raw = denom > 0 ? (ULPS * 2 * u * (spread + t * absDot(x.n, x.D)) * dl) / denom : 0;
-  const along = Number.isFinite(raw) ? raw : Number.MAX_VALUE;
-  const oMax = Math.max(...x.O.map((c) => Math.abs(roundDy(c))));
-  const dMax = Math.max(...x.D.map((c) => Math.abs(roundDy(c))));
+  // Plus the underflow floor: each of the ~4 roundings may lose half the smallest subnormal.
+  const tiny = 4 * Number.MIN_VALUE;
+  const err = 2 * u * spread + tiny + t * (2 * u * absDot(n, D) + tiny);
+  // t's bound first (|D| cancels from err·|D|/|n·D|, so it overflows only when t itself is huge).
+  const rawT = denom > 0 ? (ULPS * err) / denom : 0;
+  const tolT = Number.isFinite(rawT) ? rawT : Number.MAX_VALUE;
+  const along = Math.min(tolT * dl, Number.MAX_VALUE);
+  const oMax = Math.max(...x.src.origin.map(Math.abs));
+  const dMax = Math.max(...x.src.direction.map(Math.abs));
   const point = Math.min(along + 4 * ulp(oMax + t * dMax, fmt), Number.MAX_VALUE);
-  return { t: along / dl, point, normal: 8 * u, along };
+  return { t: tolT, point, normal: 8 * u, along };
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -750,8 +848,11 @@ export function planeExactChain(x: PlaneExact, fmt: Format): boolean {
 
 export interface Analysis {
   readonly tolerance: Tolerance;
-  /** every rounded quantity is exact: no rounding can change the classification */
-  readonly exactChain: boolean;
+  /**
+   * every rounded quantity is exact, so no rounding can change the classification (computed
+   * only when a band, edge or frontFace question arose; undefined otherwise)
+   */
+  readonly exactChain: boolean | undefined;
   /** within the grazing band (sphere) or the near-parallel band (plane) */
   readonly band: boolean;
   /**
@@ -795,32 +896,35 @@ export function analyzeSphere(sol: SphereSolution): Analysis | null {
   const x = sol.exact!;
   const fmt = sol.fmt;
   const tolerance = sphereTolerance(sol);
-  const exactChain = sphereExactChain(x, fmt);
   const bandRho = sphereBandRho(sol);
-  const band = !exactChain && Math.abs(sol.rho!) <= bandRho;
-  let alternative: Result | undefined;
-  if (band) {
-    alternative = classifySphere(x, fmt, sign(x.disc) >= 0 ? -1 : 0).result;
-  }
-  // Roots (the double root −b'/a when grazing below zero) near the bounds.
+  const rho = Math.abs(sol.rho!);
+  // The roots (the double root −b'/a when grazing below zero) that sit near a bound.
+  const nearBand = rho <= bandRho;
   const roots: number[] = [];
   if (sign(x.disc) >= 0) roots.push(sol.intermediate!.t0!, sol.intermediate!.t1!);
-  else if (band) roots.push(roundQuot(neg(x.halfB), x.a));
+  else if (nearBand) roots.push(roundQuot(neg(x.halfB), x.a));
+  const edges = shiftedRanges(x.tMin, x.tMax, roots, tolerance.t);
+  const ffNear = sol.result.hit && Math.sqrt(rho) <= 2 * tolerance.normal;
+  // The exact-chain test is costly: only run it when some rounding question arose.
+  const exactChain = nearBand || edges.length > 0 || ffNear ? sphereExactChain(x, fmt) : undefined;
+  const band = !exactChain && nearBand;
+  let alternative: Result | undefined;
+  if (band) {
+    alternative = classifySphere(x, fmt, sign(x.disc) >= 0 ? -1 : 0, sol.detail).result;
+  }
   let rangeEdge = false;
   if (!exactChain) {
-    for (const nr of shiftedRanges(x.tMin, x.tMax, roots, tolerance.t)) {
+    for (const nr of edges) {
       rangeEdge = true;
       if (!alternative) {
-        const alt = classifySphere({ ...x, ...nr }, fmt).result;
+        const alt = classifySphere({ ...x, ...nr }, fmt, sign(x.disc), sol.detail).result;
         if (!sameResult(alt, sol.result)) alternative = alt;
       }
     }
   }
   if (alternative && sameResult(alternative, sol.result)) alternative = undefined;
   // A grazing hit (expected or alternative) has D·N near 0: its frontFace is rounding.
-  const frontFaceEither =
-    (sol.result.hit && !exactChain && Math.sqrt(Math.abs(sol.rho!)) <= 2 * tolerance.normal) ||
-    (band && alternative?.hit === true);
+  const frontFaceEither = (ffNear && !exactChain) || (band && alternative?.hit === true);
   return {
     tolerance,
     exactChain,
@@ -837,23 +941,27 @@ export function analyzePlane(sol: PlaneSolution): Analysis | null {
   const x = sol.exact!;
   const fmt = sol.fmt;
   const tolerance = planeTolerance(sol);
-  const exactChain = planeExactChain(x, fmt);
   const u = unitRoundoff(fmt);
   // n·D is computed with error ≲ 3u·Σ|n_i·D_i|: below 8u of that its sign is rounding.
-  const denomExact = allRepresentable(dotPartials(x.n, x.D), fmt);
-  const band = !denomExact && Math.abs(roundDy(x.denom)) <= 8 * u * absDot(x.n, x.D);
+  const nearBand = Math.abs(roundDy(x.denom)) <= 8 * u * absDot(x.src.normal, x.src.direction);
+  const denomExact = nearBand ? allRepresentable(dotPartials(x.n, x.D), fmt) : true;
+  const band = nearBand && !denomExact;
   let alternative: Result | undefined;
   // Inside the band the sign of n·D is noise: parallel is the contract's near-parallel answer.
   if (band && sol.result.reason !== 'parallel') {
     alternative = { hit: false, reason: 'parallel' };
   }
-  let rangeEdge = false;
   const t = sol.intermediate!.t;
-  if (!exactChain && t !== undefined && Number.isFinite(t)) {
-    for (const nr of shiftedRanges(x.tMin, x.tMax, [t], tolerance.t)) {
+  const edges =
+    t !== undefined && Number.isFinite(t) ? shiftedRanges(x.tMin, x.tMax, [t], tolerance.t) : [];
+  // The exact-chain test is costly: only run it when some rounding question arose.
+  const exactChain = edges.length > 0 || band ? planeExactChain(x, fmt) : undefined;
+  let rangeEdge = false;
+  if (!exactChain) {
+    for (const nr of edges) {
       rangeEdge = true;
       if (!alternative) {
-        const alt = classifyPlane({ ...x, ...nr }, fmt);
+        const alt = classifyPlane({ ...x, ...nr }, fmt, sol.detail);
         if (!sameResult(alt, sol.result)) alternative = alt;
       }
     }
