@@ -87,6 +87,22 @@
     ];
   });
 
+  /** Root labels beside their points; when the two would overlap, t₁'s goes under the axis. */
+  const rootPlaced = $derived.by(() => {
+    const yAbove = Math.max(y0 + 12, zeroY - 12);
+    const boxes = rootLabels.map((r) => {
+      const label = r.text + (r.chosen ? ' (chosen)' : '');
+      const at = placeLabel(xs(r.t), label, r.side);
+      const w = textWidth(label);
+      const left = at.anchor === 'end' ? at.x - w : at.anchor === 'middle' ? at.x - w / 2 : at.x;
+      return { ...r, label, x: at.x, anchor: at.anchor, left, right: left + w, y: yAbove };
+    });
+    const [p, q] = boxes;
+    if (p && q && p.left < q.right + 6 && q.left < p.right + 6)
+      q.y = zeroY + 22 < y1 ? zeroY + 22 : Math.max(y0 + 12, yAbove - 16);
+    return boxes;
+  });
+
   const win = $derived.by(() => {
     const lo = Math.max(tMin, dom.lo);
     const hi = Math.min(tMax, dom.hi);
@@ -173,7 +189,8 @@
       <text class="axis-name" x={x1 + 5} y={y1 + 18}>t</text>
       {#each ticks as tk (tk.t)}
         <line class="tick" x1={xs(tk.t)} x2={xs(tk.t)} {y1} y2={y1 + 5} />
-        <text class="small" x={xs(tk.t)} y={y1 + 18} text-anchor="middle">{tk.text}</text>
+        {@const at = placeLabel(xs(tk.t), tk.text, 0)}
+        <text class="small" x={at.x} y={y1 + 18} text-anchor={at.anchor}>{tk.text}</text>
       {/each}
       <path class="curve" d={path} clip-path="url(#{uid}-clip)" />
       {#if probe}
@@ -182,7 +199,7 @@
         {@const at = placeLabel(probe.x, probe.text, 0)}
         <text class="small halo" x={at.x} y={y0 + 12} text-anchor={at.anchor}>{probe.text}</text>
       {/if}
-      {#each rootLabels as r (r.text)}
+      {#each rootPlaced as r (r.text)}
         {#if inDom(r.t)}
           <circle
             class={r.chosen ? 'root chosen' : 'root'}
@@ -192,19 +209,21 @@
           />
           <text
             class={r.chosen ? 'root-label halo strong' : 'root-label halo'}
-            x={xs(r.t) + (r.side < 0 ? -8 : r.side > 0 ? 8 : 0)}
-            y={Math.max(y0 + 12, zeroY - 12)}
-            text-anchor={r.side < 0 ? 'end' : r.side > 0 ? 'start' : 'middle'}
+            x={r.x}
+            y={r.y}
+            text-anchor={r.anchor}
           >
-            {r.text}{r.chosen ? ' (chosen)' : ''}
+            {r.label}
           </text>
         {/if}
       {/each}
       {#if offScale.left}
-        <text class="small halo off" x={x0} y="16">← {offScale.left} (off scale)</text>
+        <text class="small halo off" x={x0} y="14">← {offScale.left} (off scale)</text>
       {/if}
       {#if offScale.right}
-        <text class="small halo off" x={x1} y="16" text-anchor="end">
+        {@const crowded =
+          offScale.left !== '' && textWidth(offScale.left + offScale.right) + 150 > x1 - x0}
+        <text class="small halo off" x={x1} y={crowded ? 30 : 14} text-anchor="end">
           {offScale.right} (off scale) →
         </text>
       {/if}

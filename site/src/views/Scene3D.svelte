@@ -66,10 +66,12 @@
     const lost = (e: Event): void => {
       e.preventDefault(); // lets the browser restore the context later
       s.setContextLost(true);
+      layerRoot.hidden = true; // labels of a picture that is gone would float over nothing
       status = 'lost';
     };
     const restored = (): void => {
       s.setContextLost(false);
+      layerRoot.hidden = false;
       status = 'ok';
     };
     canvas.addEventListener('webglcontextlost', lost);

@@ -8,7 +8,23 @@ import { readFile } from 'node:fs/promises';
 import { mkdirSync } from 'node:fs';
 import { extname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { inflateSync } from 'node:zlib';
 import { chromium } from 'playwright-core';
+
+/** The RGB of pixel (0, 0) of an 8-bit, non-interlaced PNG (what Chromium's screenshots are). */
+function firstPixel(png) {
+  const colourType = png[25];
+  const bpp = colourType === 6 ? 4 : 3;
+  const idat = [];
+  for (let o = 8; o < png.length;) {
+    const n = png.readUInt32BE(o);
+    if (png.toString('ascii', o + 4, o + 8) === 'IDAT') idat.push(png.subarray(o + 8, o + 8 + n));
+    o += 12 + n;
+  }
+  const raw = inflateSync(Buffer.concat(idat));
+  // Row 0 has no row above, so only filter types None (0) and Sub (1) touch pixel 0 alike.
+  return [raw[1], raw[2], raw[3]].slice(0, bpp);
+}
 
 const dist = fileURLToPath(new URL('./dist/', import.meta.url));
 const out = process.argv[2] ?? '/tmp/views-shots';

@@ -154,8 +154,10 @@ export class SceneRenderer {
     if (lost) {
       cancelAnimationFrame(this.pending);
       this.pending = 0;
-    } else if (this.model) {
-      this.setModel(this.model);
+    } else {
+      // three.js rebuilt its GL state on restore, clear colour included: set ours again.
+      this.renderer.setClearColor(new Color(PAGE_BACKGROUND), 1);
+      if (this.model) this.setModel(this.model);
     }
   }
 
@@ -222,7 +224,8 @@ export class SceneRenderer {
       obj.scale.z = r;
     }
     this.renderer.render(this.scene, this.camera);
-    const labels = [...this.labels, ...this.handleLabels];
+    // Handle labels first: they never move, and the other labels step around them.
+    const labels = [...this.handleLabels, ...this.labels];
     this.onRender({ labels, labelPoints: labels.map((l) => this.project(l.anchor)) });
   }
 
@@ -276,7 +279,7 @@ export class SceneRenderer {
     this.framed = b;
     const half = ((FOV / 2) * Math.PI) / 180;
     const hHalf = Math.atan(Math.tan(half) * this.camera.aspect);
-    const dist = (b.radius / Math.sin(Math.min(half, hHalf))) * 1.02;
+    const dist = (b.radius / Math.sin(Math.min(half, hHalf))) * 1.12; // a margin for labels
     const dir = new Vector3(0.85, 0.55, 1.45).normalize();
     const c = new Vector3(b.center.x, b.center.y, b.center.z);
     this.camera.position.copy(c).addScaledVector(dir, dist);
@@ -296,8 +299,15 @@ export class SceneRenderer {
     const key = `${kind}:${colour}:${opacity}`;
     let m = this.mats.get(key);
     if (!m) {
-      const transparent = opacity < 1;
-      const common = { color: hexToInt(colour), transparent, opacity, depthWrite: !transparent };
+      // Overlays go in three.js's transparent pass (drawn last, in renderOrder) so that
+      // handles and markers stay on top of the translucent window band and surfaces.
+      const transparent = opacity < 1 || kind === 'overlay';
+      const common = {
+        color: hexToInt(colour),
+        transparent,
+        opacity,
+        depthWrite: !transparent,
+      };
       m =
         kind === 'lambert'
           ? new MeshLambertMaterial({ ...common, side: DoubleSide })
@@ -355,7 +365,7 @@ export class SceneRenderer {
     if (!isFiniteV(p)) return null;
     const m = new Mesh(this.geo.ball, this.mat(overlay ? 'overlay' : 'basic', colour));
     m.position.set(p.x, p.y, p.z);
-    if (overlay) m.renderOrder = 8;
+    if (overlay) m.renderOrder = 7;
     this.content.add(m);
     this.screenSized.push({ obj: m, px: px / 2 });
     return m;
@@ -430,7 +440,7 @@ export class SceneRenderer {
         });
         return;
       }
-      if (m.kind !== 'probe') this.dot(m.point, colour, m.kind === 'hit' ? 13 : 10);
+      if (m.kind !== 'probe') this.dot(m.point, colour, m.kind === 'hit' ? 13 : 10, true);
       const withT = Number.isFinite(m.t) && m.kind !== 'probe';
       const text = withT ? `${m.label}  t = ${ts[i]}` : m.label;
       this.labels.push({ text, anchor: m.point, colour, cls: 'marker' });
@@ -531,9 +541,9 @@ export class SceneRenderer {
     const g = model.geometric;
     const s = model.sphere;
     if (!g || !s || !isFiniteV(g.closest)) return;
-    this.dot(g.closest, TERM_COLOURS.t, 9);
+    this.dot(g.closest, TERM_COLOURS.t, 9, true);
     this.labels.push({
-      text: 'closest point (t_ca)',
+      text: `closest point t_ca = ${formatDistinct([g.tca])[0]}`,
       anchor: g.closest,
       colour: TERM_COLOURS.t,
       cls: 'marker',

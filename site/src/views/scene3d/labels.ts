@@ -4,8 +4,7 @@
 
 import type { RenderReport } from './SceneRenderer';
 
-/** How close (px) two labels may sit before the later one is pushed down a line. */
-const CROWD_X = 56;
+/** Line height (px): a label covering an earlier one moves down by this much. */
 const CROWD_Y = 15;
 
 export class LabelLayer {
@@ -20,7 +19,8 @@ export class LabelLayer {
       this.root.appendChild(s);
       this.spans.push(s);
     }
-    const placed: Array<{ x: number; y: number }> = [];
+    // Writes first, then one round of reads (widths), then the positions: a single layout.
+    const shown: Array<{ s: HTMLSpanElement; x: number; y: number; handle: boolean }> = [];
     this.spans.forEach((s, i) => {
       const l = r.labels[i];
       const p = r.labelPoints[i];
@@ -33,17 +33,24 @@ export class LabelLayer {
       const cls = `label label-${l.cls}`;
       if (s.className !== cls) s.className = cls;
       s.style.color = l.colour;
-      let y = p.y;
+      shown.push({ s, x: p.x, y: p.y, handle: l.cls === 'handle' });
+    });
+    const W = this.root.clientWidth;
+    const H = this.root.clientHeight;
+    const widths = shown.map(({ s }) => s.offsetWidth);
+    const placed: Array<{ x: number; y: number; w: number }> = [];
+    const covers = (x: number, y: number, w: number): boolean =>
+      placed.some((q) => x < q.x + q.w + 4 && q.x < x + w + 4 && Math.abs(q.y - y) < CROWD_Y);
+    shown.forEach(({ s, x, y: y0, handle }, i) => {
+      const w = widths[i] ?? 0;
+      let y = y0;
       // Handles keep their spot; other labels step down past any label they would cover.
-      if (l.cls !== 'handle')
-        for (
-          let k = 0;
-          k < 6 && placed.some((q) => Math.abs(q.x - p.x) < CROWD_X && Math.abs(q.y - y) < CROWD_Y);
-          k++
-        )
-          y += CROWD_Y;
-      placed.push({ x: p.x, y });
-      s.style.transform = `translate(${p.x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+      if (!handle) for (let k = 0; k < 6 && covers(x, y, w); k++) y += CROWD_Y;
+      placed.push({ x, y, w });
+      // Keep the text inside the view (labels sit right of their anchor, by up to 14 px).
+      const cx = W > 0 ? Math.max(0, Math.min(x, W - w - 14)) : x;
+      const cy = H > 0 ? Math.max(24, Math.min(y, H - 22)) : y;
+      s.style.transform = `translate(${cx.toFixed(1)}px, ${cy.toFixed(1)}px)`;
     });
   }
 
