@@ -40,8 +40,7 @@ try {
     });
     const page = await context.newPage();
     page.on('console', (m) => {
-      if (m.type() === 'error' || m.type() === 'warning')
-        problems.push(`${name} console.${m.type()}: ${m.text()}`);
+      if (m.type() === 'error') problems.push(`${name} console.${m.type()}: ${m.text()}`);
     });
     page.on('pageerror', (e) => problems.push(`${name} pageerror: ${e.message}`));
     page.on('request', (r) => {

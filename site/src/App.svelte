@@ -13,6 +13,13 @@
 
   store.loadFromHash(location.hash);
 
+  // A link pasted into the address bar of an open page (or Back/Forward) changes only the hash.
+  $effect(() => {
+    const onhash = () => store.loadFromHash(location.hash);
+    window.addEventListener('hashchange', onhash);
+    return () => window.removeEventListener('hashchange', onhash);
+  });
+
   const TOC = [
     ['ray', 'Ray'],
     ['plane', 'Plane'],

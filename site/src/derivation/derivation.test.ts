@@ -39,7 +39,9 @@ describe('fmt', () => {
     expect(fmt(999999.9)).toBe('1 \\times 10^{6}');
     expect(fmt(0.1 + 0.2, 'exact')).toBe('0.30000000000000004');
     expect(fmt(4096.000000000001, 'exact')).toBe('4096.000000000001');
-    expect(plain(-2e-9)).toBe('−2×10^-9');
+    expect(plain(-2e-9)).toBe('−2×10⁻⁹');
+    expect(plain(1.5e150)).toBe('1.5×10¹⁵⁰');
+    expect(plain(-Infinity)).toBe('−∞');
   });
 
   it('only ever emits digits, a sign, a point and fixed macros, and KaTeX accepts it (property)', () => {

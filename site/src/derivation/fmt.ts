@@ -48,11 +48,27 @@ export function fmtVec(
   return `(${fmt(v.x, digits)},\\, ${fmt(v.y, digits)},\\, ${fmt(v.z, digits)})`;
 }
 
-/** The same number as plain text (for aria-live summaries and labels), not TeX. */
+const SUPERSCRIPT: Readonly<Record<string, string>> = {
+  '-': '⁻',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+};
+
+/** The same number as plain text (for aria-live summaries, tables and labels), not TeX. */
 export function plain(x: number, digits: Digits = 6): string {
   return fmt(x, digits)
-    .replace(' \\times 10^{', '×10^')
-    .replace('}', '')
+    .replace(
+      / \\times 10\^\{(-?\d+)\}/,
+      (_, e: string) => `×10${[...e].map((c) => SUPERSCRIPT[c] ?? c).join('')}`,
+    )
     .replace('\\infty', '∞')
     .replace('\\mathrm{NaN}', 'NaN')
     .replace(/^-/, '−');

@@ -1,5 +1,5 @@
 <script lang="ts">
-  import Scene3D from '../views/Scene3D.svelte';
+  import View3D from '../components/View3D.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
   import { geometricDerivation } from '../derivation/geometric';
@@ -31,7 +31,7 @@
       <Steps steps={g.steps} caseLabel={g.solved.case} />
     </div>
     <div class="side controls">
-      <Scene3D
+      <View3D
         {model}
         propose={store.propose}
         label="The sphere, the foot of the perpendicular from C and the half-chord"

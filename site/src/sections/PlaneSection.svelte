@@ -1,5 +1,6 @@
 <script lang="ts">
-  import Scene3D from '../views/Scene3D.svelte';
+  import View3D from '../components/View3D.svelte';
+  import TLine from '../views/TLine.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
   import VecField from '../components/VecField.svelte';
@@ -7,7 +8,7 @@
   import PresetButtons from '../components/PresetButtons.svelte';
   import Tex from '../components/Tex.svelte';
   import { planeDerivation } from '../derivation/plane';
-  import { planeView } from '../derivation/views';
+  import { marksOf, planeView } from '../derivation/views';
   import { sym } from '../derivation/colors';
   import { fmt } from '../derivation/fmt';
   import { store } from '../state/store.svelte';
@@ -16,6 +17,12 @@
   const d = $derived(planeDerivation(store.current));
   const model = $derived(planeView(store.current, d));
   const hit = $derived(d.solved.result.hit);
+  // When D·n = 0 (or t overflows), show where the unguarded division would put the hit.
+  const unchecked = $derived(
+    d.solved.valid && (d.caseName === 'parallel' || d.caseName === 'in-plane')
+      ? d.solved.tRaw
+      : undefined,
+  );
 </script>
 
 <section id="plane" class="section" aria-labelledby="plane-title">
@@ -44,6 +51,12 @@
           </em>; in general it is the vector from P₀ to P that is perpendicular to n.
         </p>
       </div>
+      <TLine
+        tMin={store.current.range.tMin}
+        tMax={store.current.range.tMax}
+        marks={marksOf(model, unchecked)}
+        label="The ray's t axis: the range and the plane's t"
+      />
       <Steps steps={d.steps} caseLabel={d.caseName} />
       <div class="note">
         <h3>It is linear: no quadratic formula</h3>
@@ -75,7 +88,7 @@
       </div>
     </div>
     <div class="side controls">
-      <Scene3D {model} propose={store.propose} label="The ray and the plane (P − P₀)·n = 0" />
+      <View3D {model} propose={store.propose} label="The ray and the plane (P − P₀)·n = 0" />
       <p
         class="summary"
         class:hit

@@ -1,5 +1,6 @@
 <script lang="ts">
   import { onMount } from 'svelte';
+  import PrecisionPair from '../views/PrecisionPair.svelte';
   import NumberField from '../components/NumberField.svelte';
   import PresetButtons from '../components/PresetButtons.svelte';
   import {
@@ -95,15 +96,14 @@
   <PresetButtons section="precision" />
   <p class="summary" aria-live={ui.active === 'precision' ? 'polite' : 'off'}>{summary}</p>
   {#if oracleError}<p role="alert">The exact oracle failed to load: {oracleError}</p>{/if}
+  <p class="caption" id="precision-caption">
+    Your ray and a sphere of radius {plain(store.current.sphere.radius)} at {plain(
+      store.current.precision.distance,
+      4,
+    )} radii: computed t against the exact t; error in t units and in ulps of the exact t in that precision
+  </p>
   <div class="table-wrap">
-    <table>
-      <caption>
-        Your ray and a sphere of radius {plain(store.current.sphere.radius)} at {plain(
-          store.current.precision.distance,
-          4,
-        )} radii: computed t against the exact t; error in t units and in ulps of the exact t in that
-        precision
-      </caption>
+    <table aria-describedby="precision-caption">
       <thead>
         <tr>
           <th scope="col">formula</th>
@@ -142,13 +142,18 @@
       </tbody>
     </table>
   </div>
+  <h3 class="sub">Seen: the textbook and the RTG formula in float32, one ray per pixel</h3>
+  <PrecisionPair distance={store.current.precision.distance} />
   <div class="prose">
     <p>
       The stable roots fix the subtraction −b ± √Δ (the smaller root no longer cancels), but the
-      discriminant still cancels. The RTG form computes it as a·(r² − |L − (b′/a)D|²) — two numbers
-      of the size of r², not of |L|² — and stays correct all the way to 1e8 radii. Float32 runs out
-      of digits much sooner: at 4096 radii the textbook discriminant has nothing left (the "float32
-      failure" case).
+      discriminant still cancels. The RTG form computes it as a·(r² − |L − (b′/a)D|²): the
+      subtraction that matters is now between numbers the size of r², not of |L|², and in float64 it
+      stays correct all the way to 1e8 radii. Float32 runs out of digits much sooner: at 4096 radii
+      the textbook discriminant has nothing left (the "float32 failure" case). RTG is not magic
+      there either — L − (b′/a)D still subtracts two numbers the size of the distance, so once a
+      float32 ulp at that distance nears r (around 10⁶–10⁷ radii) it fails too; that is where you
+      need float64 or a camera-relative scene.
     </p>
   </div>
 </section>
@@ -180,10 +185,10 @@
     font-size: 0.9rem;
     min-width: 44rem;
   }
-  caption {
-    text-align: left;
+  .caption {
     color: var(--muted);
-    padding-bottom: 0.3rem;
+    margin: 0.5rem 0 0;
+    font-size: 0.9rem;
   }
   th,
   td {

@@ -1,12 +1,13 @@
 <script lang="ts">
-  import Scene3D from '../views/Scene3D.svelte';
+  import View3D from '../components/View3D.svelte';
+  import TLine from '../views/TLine.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
   import VecField from '../components/VecField.svelte';
   import NumberField from '../components/NumberField.svelte';
   import Tex from '../components/Tex.svelte';
   import { rayDerivation } from '../derivation/ray';
-  import { rayView } from '../derivation/views';
+  import { marksOf, rayView } from '../derivation/views';
   import { sym } from '../derivation/colors';
   import { NUM_SPECS } from '../state/scene';
   import { store } from '../state/store.svelte';
@@ -40,10 +41,16 @@
       <Legend terms={['O', 'D', 't']} />
     </div>
     <div class="body">
+      <TLine
+        tMin={store.current.range.tMin}
+        tMax={store.current.range.tMax}
+        marks={marksOf(model)}
+        label="The ray's t axis with the probe point"
+      />
       <Steps steps={d.steps} />
     </div>
     <div class="side controls">
-      <Scene3D {model} propose={store.propose} label="The ray R(t) = O + tD and the point at t" />
+      <View3D {model} propose={store.propose} label="The ray R(t) = O + tD and the point at t" />
       <p class="summary" aria-live={ui.active === 'ray' ? 'polite' : 'off'}>{d.summary}</p>
       <VecField path="ray.origin" value={store.current.ray.origin} legend="origin" tex={sym('O')} />
       <VecField

@@ -1,6 +1,7 @@
 <script lang="ts">
-  import Scene3D from '../views/Scene3D.svelte';
+  import View3D from '../components/View3D.svelte';
   import FtPlot from '../views/FtPlot.svelte';
+  import TLine from '../views/TLine.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
   import VecField from '../components/VecField.svelte';
@@ -9,7 +10,7 @@
   import PresetButtons from '../components/PresetButtons.svelte';
   import Tex from '../components/Tex.svelte';
   import { sphereDerivation } from '../derivation/sphere';
-  import { sphereView } from '../derivation/views';
+  import { marksOf, sphereView } from '../derivation/views';
   import { sym } from '../derivation/colors';
   import { NUM_SPECS } from '../state/scene';
   import { store } from '../state/store.svelte';
@@ -49,6 +50,12 @@
         tMax={store.current.range.tMax}
         chosen={chosenT}
       />
+      <TLine
+        tMin={store.current.range.tMin}
+        tMax={store.current.range.tMax}
+        marks={marksOf(model)}
+        label="The ray's t axis: the range and the roots"
+      />
       <h3 class="sub">The trap: min() of the roots</h3>
       <Steps steps={[d.minTrap]} />
       <div class="prose">
@@ -64,7 +71,7 @@
       <Steps steps={d.halfB} />
     </div>
     <div class="side controls">
-      <Scene3D {model} propose={store.propose} label="The ray and the sphere |P − C| = r" />
+      <View3D {model} propose={store.propose} label="The ray and the sphere |P − C| = r" />
       <p
         class="summary"
         class:hit

@@ -1,5 +1,5 @@
 <script lang="ts">
-  import Scene3D from '../views/Scene3D.svelte';
+  import View3D from '../components/View3D.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
   import VecField from '../components/VecField.svelte';
@@ -37,7 +37,7 @@
       <Steps steps={d.ellipsoid} caseLabel={d.sphere.hit ? 'hit' : d.sphere.reason} />
     </div>
     <div class="side controls">
-      <Scene3D
+      <View3D
         {model}
         propose={store.propose}
         label="The plane and the unit sphere moved by M, with the right and the wrong normal"

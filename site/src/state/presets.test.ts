@@ -75,7 +75,7 @@ describe('presets', () => {
     expect(r.hit && r.t).toBeGreaterThan(1e5);
   });
 
-  it('float32-failure: the textbook float32 formula is wrong where RTG float32 is right', () => {
+  it('float32-failure and float64-false-miss: the textbook formula fails where RTG is right', () => {
     const ps = precisionScene(PRESETS.find((p) => p.id === 'float32-failure')!.scene)!;
     const exact = intersectRaySphere(ps.ray, ps.sphere, ps.range);
     expect(exact.hit).toBe(true);

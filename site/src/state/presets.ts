@@ -270,6 +270,16 @@ export const PRESETS: readonly Preset[] = [
     reason: 'hit',
     scene: scene(['precision.distance', 4096]),
   },
+  {
+    id: 'float64-false-miss',
+    section: 'precision',
+    primitive: 'precision',
+    title: 'float64 textbook false miss',
+    condition: 'sphere 1e8 radii away, b² − 4ac in float64',
+    result: 'textbook: no-real-roots for a real hit; RTG: correct',
+    reason: 'hit',
+    scene: scene(['precision.distance', 1e8], ['precision.offset', 0.4]),
+  },
 ];
 
 export function presetById(id: string): Preset | undefined {
