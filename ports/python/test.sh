@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Lints, type-checks and tests the Python port: ruff, mypy --strict, then pytest (the contract
 # cases, Hypothesis properties and every shared vector in float64).
-# Needs: pip install hypothesis mypy ruff pytest
+# Needs: pip install hypothesis mypy ruff pytest numpy
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 PYTHON="${PYTHON:-python3}"
 
 command -v "$PYTHON" >/dev/null || { echo "python: $PYTHON not found" >&2; exit 1; }
-for mod in ruff mypy pytest hypothesis; do
-  "$PYTHON" -c "import $mod" 2>/dev/null || { echo "python: module $mod missing (pip install hypothesis mypy ruff pytest)" >&2; exit 1; }
+for mod in ruff mypy pytest hypothesis numpy; do
+  "$PYTHON" -c "import $mod" 2>/dev/null || { echo "python: module $mod missing (pip install hypothesis mypy ruff pytest numpy)" >&2; exit 1; }
 done
 
 "$PYTHON" -m ruff check .

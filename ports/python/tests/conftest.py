@@ -12,7 +12,7 @@ from hypothesis import settings
 settings.register_profile("rayhit", database=None, print_blob=True)
 settings.load_profile("rayhit")
 
-_counts: dict[str, Counter[str]] = {"vectors": Counter(), "properties": Counter()}
+_counts: dict[str, Counter[str]] = {"vectors": Counter(), "properties": Counter(), "batch": Counter()}
 
 
 def pytest_report_header(config: pytest.Config) -> str:
@@ -24,6 +24,8 @@ def pytest_runtest_logreport(report: pytest.TestReport) -> None:
     group = "vectors" if "test_vectors.py::test_vector[" in report.nodeid else None
     if "test_properties.py::" in report.nodeid:
         group = "properties"
+    if "test_batch.py::" in report.nodeid:
+        group = "batch"
     if group is None:
         return
     if report.when == "call" or (report.when == "setup" and not report.passed):

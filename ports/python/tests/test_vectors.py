@@ -9,9 +9,7 @@ from collections import Counter
 import pytest
 
 from rayhit import Intersection, intersect_ray_plane, intersect_ray_sphere
-from vector_cases import JSON_PATH, TXT_PATH, Case, judge, load_cases, txt_ids
-
-CASES: list[Case] = load_cases() if JSON_PATH.exists() else []
+from vector_cases import CASES, JSON_PATH, TXT_PATH, Case, judge, txt_ids
 
 
 def run(case: Case) -> Intersection:

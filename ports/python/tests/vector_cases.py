@@ -149,3 +149,7 @@ def judge(case: Case, got: Intersection) -> str | None:
     ):
         return "any"
     return None
+
+
+CASES: list[Case] = load_cases() if JSON_PATH.exists() else []
+"""Every case of the JSON (empty when the file is missing: test_vectors then fails on that)."""
