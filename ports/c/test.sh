@@ -8,7 +8,8 @@ CC="${CC:-gcc}"
 build="$(mktemp -d "${TMPDIR:-/tmp}/rayhit-c.XXXXXX")"
 trap 'rm -rf "$build"' EXIT
 
-command -v "$CC" >/dev/null || { echo "c: $CC not found" >&2; exit 1; }
+# exit 77 (the automake "skipped" code) when the toolchain is missing, so a caller can report a skip
+command -v "$CC" >/dev/null || { echo "c: SKIPPED: $CC not found" >&2; exit 77; }
 for f in rayhit-vectors.txt rayhit-vectors.json; do
   [[ -f "$vectors/$f" ]] || { echo "c: missing $vectors/$f" >&2; exit 1; }
 done

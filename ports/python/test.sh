@@ -6,9 +6,10 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 PYTHON="${PYTHON:-python3}"
 
-command -v "$PYTHON" >/dev/null || { echo "python: $PYTHON not found" >&2; exit 1; }
+# exit 77 (the automake "skipped" code) when the toolchain is missing, so a caller can report a skip
+command -v "$PYTHON" >/dev/null || { echo "python: SKIPPED: $PYTHON not found" >&2; exit 77; }
 for mod in ruff mypy pytest hypothesis numpy; do
-  "$PYTHON" -c "import $mod" 2>/dev/null || { echo "python: module $mod missing (pip install hypothesis mypy ruff pytest numpy)" >&2; exit 1; }
+  "$PYTHON" -c "import $mod" 2>/dev/null || { echo "python: SKIPPED: module $mod missing (pip install hypothesis mypy ruff pytest numpy)" >&2; exit 77; }
 done
 
 "$PYTHON" -m ruff check .
