@@ -113,18 +113,18 @@ for (const [query, name] of shots)
     height: 900,
   });
   const before = await page.evaluate(() => window.__views.scene.ray.origin);
-  const label = page.locator('.label-handle', { hasText: /^O$/ });
-  const box = await page.locator('.view').boundingBox();
+  // Each handle's label carries the handle's canvas position (data-handle, data-x, data-y).
+  const label = page.locator('[data-handle="O"]');
+  const box = await page.locator('canvas.canvas').boundingBox();
   const lb = await label.boundingBox();
-  // The label sits up-right of the handle: the handle centre is at the label's anchor.
-  const anchor = await label.evaluate((el) => {
-    const m = /translate\(([-\d.]+)px, ([-\d.]+)px\)/.exec(el.style.transform);
-    return m ? { x: Number(m[1]), y: Number(m[2]) } : null;
-  });
+  const anchor = await label.evaluate((el) => ({
+    x: Number(el.dataset.x),
+    y: Number(el.dataset.y),
+  }));
   if (!box || !lb || !anchor) problems.push('drag: no O handle label found');
   else {
-    const x = box.x + 2 + anchor.x;
-    const y = box.y + 2 + anchor.y;
+    const x = box.x + anchor.x;
+    const y = box.y + anchor.y;
     await page.mouse.move(x, y);
     await page.mouse.down();
     for (let i = 1; i <= 8; i++) await page.mouse.move(x + i * 12, y - i * 6);
@@ -189,6 +189,12 @@ for (const [query, name] of shots)
   if (restored.notice || restored.lost)
     problems.push(`context restore: ${JSON.stringify(restored)}`);
   await page.screenshot({ path: join(out, 'context-restored.png') });
+  // The restored canvas must be redrawn on the page background, not left black or blank.
+  const box = await page.locator('canvas.canvas').boundingBox();
+  const px = firstPixel(
+    await page.screenshot({ clip: { x: box.x + 4, y: box.y + 4, width: 2, height: 2 } }),
+  );
+  if (px.some((c) => c < 240)) problems.push(`context restore: background pixel is ${px}`);
   await context.close();
 }
 

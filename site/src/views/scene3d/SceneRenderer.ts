@@ -65,6 +65,8 @@ export interface LabelSpec {
   readonly anchor: V3;
   readonly colour: string;
   readonly cls: 'marker' | 'handle' | 'tick' | 'note';
+  /** For a handle's label: which handle (exposed as data-handle for tests and tools). */
+  readonly handle?: HandleId;
 }
 
 /** A label or handle projected to canvas pixels; visible is false behind the camera. */
@@ -613,6 +615,7 @@ export class SceneRenderer {
         anchor: h.point,
         colour: TERM_COLOURS[h.term],
         cls: 'handle',
+        handle: h.id,
       });
     }
   }

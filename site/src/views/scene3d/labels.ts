@@ -33,6 +33,16 @@ export class LabelLayer {
       const cls = `label label-${l.cls}`;
       if (s.className !== cls) s.className = cls;
       s.style.color = l.colour;
+      // Where the handle itself is, in canvas pixels: lets a browser test aim a drag at it.
+      if (l.handle) {
+        s.dataset.handle = l.handle;
+        s.dataset.x = p.x.toFixed(1);
+        s.dataset.y = p.y.toFixed(1);
+      } else if (s.dataset.handle) {
+        delete s.dataset.handle;
+        delete s.dataset.x;
+        delete s.dataset.y;
+      }
       shown.push({ s, x: p.x, y: p.y, handle: l.cls === 'handle' });
     });
     const W = this.root.clientWidth;
