@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Lints, type-checks and tests the Python port: ruff, mypy --strict, then pytest (the contract
 # cases, Hypothesis properties and every shared vector in float64).
-# Needs: pip install hypothesis mypy ruff pytest numpy
+# Needs: pip install -r ports/python/requirements-dev.txt (hypothesis mypy ruff pytest numpy)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 PYTHON="${PYTHON:-python3}"
@@ -9,7 +9,7 @@ PYTHON="${PYTHON:-python3}"
 # exit 77 (the automake "skipped" code) when the toolchain is missing, so a caller can report a skip
 command -v "$PYTHON" >/dev/null || { echo "python: SKIPPED: $PYTHON not found" >&2; exit 77; }
 for mod in ruff mypy pytest hypothesis numpy; do
-  "$PYTHON" -c "import $mod" 2>/dev/null || { echo "python: SKIPPED: module $mod missing (pip install hypothesis mypy ruff pytest numpy)" >&2; exit 77; }
+  "$PYTHON" -c "import $mod" 2>/dev/null || { echo "python: SKIPPED: module $mod missing (pip install -r ports/python/requirements-dev.txt)" >&2; exit 77; }
 done
 
 "$PYTHON" -m ruff check .
