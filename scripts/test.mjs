@@ -20,8 +20,7 @@ function has(command, args = ['--version']) {
 }
 
 const python = process.env.PYTHON ?? 'python3';
-const pythonTools = () =>
-  has(python, ['-c', 'import pytest, hypothesis, mypy, ruff']) || has(python, ['-c', 'import pytest, hypothesis, mypy']);
+const pythonTools = () => has(python, ['-c', 'import pytest, hypothesis, mypy, ruff, numpy']);
 const chromium = () => existsSync(process.env.CHROMIUM_PATH ?? '/usr/bin/chromium');
 
 /** name, command, and what it needs (a check that returns false when a toolchain is missing). */
@@ -29,19 +28,34 @@ const steps = [
   ['lint: eslint', 'npx', ['eslint', '.', '--max-warnings=0']],
   ['lint: prettier', 'npx', ['prettier', '--check', '.']],
   ['types: library, vectors, bench', 'npm', ['run', '--silent', 'typecheck']],
-  ['types: site (svelte-check)', 'npx', ['svelte-check', '--tsconfig', 'site/tsconfig.json', '--fail-on-warnings']],
-  ['vectors: checked-in files equal a fresh generation', 'npx', ['tsx', 'vectors/generate.ts', '--check']],
+  [
+    'types: site (svelte-check)',
+    'npx',
+    ['svelte-check', '--tsconfig', 'site/tsconfig.json', '--fail-on-warnings'],
+  ],
+  [
+    'vectors: checked-in files equal a fresh generation',
+    'npx',
+    ['tsx', 'vectors/generate.ts', '--check'],
+  ],
   ['unit and property tests (vitest)', 'npx', ['vitest', 'run']],
   ['ports: C', 'bash', ['ports/c/test.sh'], () => has('gcc')],
   ['ports: Rust', 'bash', ['ports/rust/test.sh'], () => has('cargo')],
   ['ports: Python', 'bash', ['ports/python/test.sh'], pythonTools],
   ['build: site', 'npm', ['run', '--silent', 'build']],
   ['ports: GLSL in Chromium', 'bash', ['ports/glsl/test.sh'], chromium],
-  ['browser tests (Chromium)', 'npx', ['vitest', 'run', '--config', 'site/e2e/vitest.config.ts'], chromium],
+  [
+    'browser tests (Chromium)',
+    'npx',
+    ['vitest', 'run', '--config', 'site/e2e/vitest.config.ts'],
+    chromium,
+  ],
 ];
 
 const only = process.argv.slice(2);
-const selected = only.length ? steps.filter(([name]) => only.some((w) => name.startsWith(w))) : steps;
+const selected = only.length
+  ? steps.filter(([name]) => only.some((w) => name.startsWith(w)))
+  : steps;
 const results = [];
 
 for (const [name, command, args, needs] of selected) {
@@ -60,11 +74,17 @@ for (const [name, command, args, needs] of selected) {
   const started = Date.now();
   const r = spawnSync(command, args, { cwd: root, stdio: 'inherit', env: process.env });
   const seconds = ((Date.now() - started) / 1000).toFixed(1);
-  results.push([name, r.status === 0 ? `passed (${seconds} s)` : `failed (exit ${r.status ?? r.signal}, ${seconds} s)`]);
+  results.push([
+    name,
+    r.status === 0
+      ? `passed (${seconds} s)`
+      : `failed (exit ${r.status ?? r.signal}, ${seconds} s)`,
+  ]);
 }
 
 console.log('\nSummary');
-for (const [name, status] of results) console.log(`  ${status.startsWith('passed') ? '✓' : '✗'} ${name}: ${status}`);
+for (const [name, status] of results)
+  console.log(`  ${status.startsWith('passed') ? '✓' : '✗'} ${name}: ${status}`);
 const passed = results.filter(([, s]) => s.startsWith('passed')).length;
 const failed = results.filter(([, s]) => s.startsWith('failed')).length;
 const skipped = results.length - passed - failed;
