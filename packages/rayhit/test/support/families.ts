@@ -430,8 +430,8 @@ const planeMagnitudes: fc.Arbitrary<PlaneInput> = fc
   });
 
 export const PLANE_FAMILIES: readonly Family<PlaneInput>[] = [
-  { name: 'random', runs: 25_000, arb: planeRandom },
-  { name: 'near-parallel', runs: 20_000, arb: planeNearParallel },
+  { name: 'random', runs: 30_000, arb: planeRandom },
+  { name: 'near-parallel', runs: 25_000, arb: planeNearParallel },
   { name: 'parallel / on-plane exact', runs: 10_000, arb: planeExactDegenerate },
   { name: 'unnormalised |D|', runs: 10_000, arb: planeUnnormalized },
   { name: 'magnitudes 1e±150', runs: 10_000, arb: planeMagnitudes },
