@@ -47,7 +47,7 @@
   } | null = null;
 
   const hasHit = $derived(model.markers.some((m) => m.kind === 'hit'));
-  const style = $derived(caseStyle(model.caseName, hasHit));
+  const style = $derived(caseStyle(model.caseName, hasHit, model.kind));
   const captionText = $derived(model.caseLabel ?? model.caseName.replace(/-/g, ' '));
 
   onMount(() => {
@@ -390,6 +390,9 @@
   }
   .view.case-degenerate {
     border-color: var(--c-degenerate);
+  }
+  .view.case-neutral {
+    border-color: #767676;
   }
   .view.over-handle {
     cursor: grab;

@@ -79,7 +79,12 @@
   const placed = $derived.by(() => {
     const texts = formatDistinct(finiteMarks.map((m) => m.t));
     const items = finiteMarks
-      .map((m, i) => ({ ...m, x: xs(m.t), text: `${m.label} ${texts[i] ?? ''}` }))
+      .map((m, i) => ({
+        ...m,
+        x: xs(m.t),
+        // A label that already states its value ('t = 1.5') gets no second one.
+        text: m.label.includes('=') ? m.label : `${m.label} ${texts[i] ?? ''}`,
+      }))
       .sort((p, q) => p.x - q.x);
     const rowEnd = [-Infinity, -Infinity, -Infinity];
     return items.map((m) => {

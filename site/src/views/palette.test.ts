@@ -103,6 +103,8 @@ describe('palette', () => {
     expect(caseStyle('in-plane', false)).toBe('degenerate');
     expect(caseStyle('two-roots-ahead', true)).toBe('hit');
     expect(caseStyle('parallel', false)).toBe('miss');
+    expect(caseStyle('on the ray', false, 'ray')).toBe('neutral');
+    expect(caseColour('neutral')).toBe(TERM_COLOURS.O);
     expect(caseColour('hit')).toBe(STATE_COLOURS.hit);
     expect(caseColour('miss')).toBe(STATE_COLOURS.miss);
     expect(caseColour('degenerate')).toBe(STATE_COLOURS.degenerate);

@@ -27,19 +27,25 @@ export const STATE_COLOURS = {
   degenerate: '#7A5200',
 } as const;
 
-/** The case highlight for a case name: hits green, degenerate in-plane ochre, misses red. */
+/** The case highlight: hits green, degenerate in-plane ochre, misses red, no-primitive neutral. */
 export function caseColour(kind: CaseStyle): string {
   return kind === 'hit'
     ? STATE_COLOURS.hit
     : kind === 'degenerate'
       ? STATE_COLOURS.degenerate
-      : STATE_COLOURS.miss;
+      : kind === 'neutral'
+        ? TERM_COLOURS.O
+        : STATE_COLOURS.miss;
 }
 
-export type CaseStyle = 'hit' | 'miss' | 'degenerate';
+export type CaseStyle = 'hit' | 'miss' | 'degenerate' | 'neutral';
 
-/** Whether a case is drawn as a hit, a miss or the degenerate in-plane case. */
-export function caseStyle(caseName: string, hasHit: boolean): CaseStyle {
+/**
+ * How a case is drawn: the ray alone (section 1) has nothing to hit and is neutral; otherwise
+ * in-plane is degenerate, and a case is a hit exactly when the model has a hit marker.
+ */
+export function caseStyle(caseName: string, hasHit: boolean, kind?: string): CaseStyle {
+  if (kind === 'ray') return 'neutral';
   if (caseName === 'in-plane') return 'degenerate';
   return hasHit ? 'hit' : 'miss';
 }

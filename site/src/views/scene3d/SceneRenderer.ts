@@ -386,7 +386,7 @@ export class SceneRenderer {
     const { tBack, tFar } = rayExtent(model, b);
     const at = (t: number): V3 => add(o, scale(dir, t));
     const hasHit = model.markers.some((m) => m.kind === 'hit');
-    const style = caseStyle(model.caseName, hasHit);
+    const style = caseStyle(model.caseName, hasHit, model.kind);
 
     // The primitive first, so its translucent surface sorts behind the ray's overlays.
     if (model.plane) this.buildPlane(model, b);
@@ -443,7 +443,8 @@ export class SceneRenderer {
         return;
       }
       if (m.kind !== 'probe') this.dot(m.point, colour, m.kind === 'hit' ? 13 : 10, true);
-      const withT = Number.isFinite(m.t) && m.kind !== 'probe';
+      // A label that already states its value ('t = 1.5') gets no second one.
+      const withT = Number.isFinite(m.t) && !m.label.includes('=');
       const text = withT ? `${m.label}  t = ${ts[i]}` : m.label;
       this.labels.push({ text, anchor: m.point, colour, cls: 'marker' });
       if (n) {
