@@ -1,30 +1,18 @@
-// Browser harness for the preview's tests and benchmark: builds the page, serves it from
-// 127.0.0.1, and drives Debian's Chromium (WebGL2 on SwiftShader) with playwright-core,
-// collecting console errors and CSP violations.
-import { createServer, type Server } from 'node:http';
+// The preview's additions to the shared browser harness (harness.ts): reading a preview's or
+// the precision pair's probe (a read-only handle kept on its DOM element), and a page of only
+// the preview section and the precision pair (e2e/preview-fixture), built with the site's own
+// Vite config and CSP, for when the full page does not carry the pair.
+import { createServer } from 'node:http';
 import { existsSync, readFileSync, statSync } from 'node:fs';
 import { extname, join, normalize, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium, type Browser, type Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
+import type { Server } from './harness';
 
 export const SITE = fileURLToPath(new URL('..', import.meta.url));
 export const FIXTURE = join(SITE, 'e2e', 'preview-fixture');
 
-export const CHROMIUM_ARGS = [
-  '--headless=new',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1',
-  '--component-updater=url-source=http://127.0.0.1:9',
-];
-
-/**
- * The page of only the preview section and the precision pair (e2e/preview-fixture), built
- * here with the site's own Vite config and the same CSP, so the preview's tests run against
- * the current sources whatever state the full page is in.
- */
+/** Builds the fixture page into e2e/preview-fixture/dist and returns that directory. */
 export async function buildFixture(): Promise<string> {
   const { build } = await import('vite');
   const outDir = join(FIXTURE, 'dist');
@@ -37,29 +25,27 @@ export async function buildFixture(): Promise<string> {
   return outDir;
 }
 
-/** The built full page (site/dist), or null when `npm run build -w site` has not run. */
-export function builtSite(): string | null {
-  const dist = join(SITE, 'dist');
-  return existsSync(join(dist, 'index.html')) ? dist : null;
-}
-
 const MIME: Record<string, string> = {
   '.html': 'text/html; charset=utf-8',
   '.js': 'text/javascript; charset=utf-8',
   '.css': 'text/css; charset=utf-8',
-  '.json': 'application/json',
-  '.svg': 'image/svg+xml',
-  '.png': 'image/png',
   '.woff2': 'font/woff2',
   '.woff': 'font/woff',
   '.ttf': 'font/ttf',
+  '.svg': 'image/svg+xml',
 };
 
-/** A static server for `dir` on 127.0.0.1 (a free port). */
-export async function serve(dir: string): Promise<{ url: string; close: () => Promise<void> }> {
+/** Serves a directory on 127.0.0.1 (a free port), shaped like the harness's Server. */
+export async function serveDir(dir: string): Promise<Server> {
   const root = normalize(dir + sep);
-  const server: Server = createServer((req, res) => {
-    const path = decodeURIComponent((req.url ?? '/').split(/[?#]/, 1)[0] ?? '/');
+  const server = createServer((req, res) => {
+    let path: string;
+    try {
+      path = decodeURIComponent((req.url ?? '/').split(/[?#]/, 1)[0] ?? '/');
+    } catch {
+      res.writeHead(400).end('Bad request');
+      return;
+    }
     const file = normalize(join(root, path.endsWith('/') ? path + 'index.html' : path));
     if (!file.startsWith(root) || !existsSync(file) || !statSync(file).isFile()) {
       res.writeHead(404).end('Not found');
@@ -74,69 +60,21 @@ export async function serve(dir: string): Promise<{ url: string; close: () => Pr
   await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
   const addr = server.address();
   const port = typeof addr === 'object' && addr ? addr.port : 0;
+  const origin = `http://127.0.0.1:${port}`;
   return {
-    url: `http://127.0.0.1:${port}/`,
-    close: () => new Promise((resolve) => server.close(() => resolve())),
+    origin,
+    url: `${origin}/`,
+    close: () => new Promise<void>((resolve) => server.close(() => resolve())),
   };
 }
 
-export async function launch(extraArgs: string[] = []): Promise<Browser> {
-  return chromium.launch({
-    executablePath: '/usr/bin/chromium',
-    args: [...CHROMIUM_ARGS, ...extraArgs],
-  });
-}
-
-export interface Watched {
-  page: Page;
-  /** Console errors, page errors and CSP violations seen so far. */
-  problems: string[];
-}
-
-/**
- * Opens `url` in a fresh context and records every console error, uncaught error and CSP
- * violation. With `webgl2: false`, canvas.getContext('webgl2') returns null, as in a browser
- * without WebGL2.
- */
-export async function open(
-  browser: Browser,
-  url: string,
-  opts: { width?: number; height?: number; dpr?: number; webgl2?: boolean } = {},
-): Promise<Watched> {
-  const context = await browser.newContext({
-    viewport: { width: opts.width ?? 1280, height: opts.height ?? 900 },
-    deviceScaleFactor: opts.dpr ?? 1,
-  });
-  const page = await context.newPage();
-  const problems: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') problems.push(`console: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  await page.addInitScript(() => {
-    document.addEventListener('securitypolicyviolation', (e) => {
-      console.error(`CSP violation: ${e.violatedDirective} ${e.blockedURI}`);
-    });
-  });
-  if (opts.webgl2 === false) {
-    await page.addInitScript(() => {
-      const original = HTMLCanvasElement.prototype.getContext;
-      HTMLCanvasElement.prototype.getContext = function (
-        this: HTMLCanvasElement,
-        kind: string,
-        ...rest: unknown[]
-      ) {
-        if (kind === 'webgl2') return null;
-        return (original as (...a: unknown[]) => unknown).call(this, kind, ...rest);
-      } as typeof original;
-    });
-  }
-  await page.goto(url);
-  return { page, problems };
-}
-
-/** Waits until the first preview on the page has drawn an image on the expected path. */
-export async function waitForPreview(page: Page, path: 'gpu' | 'cpu', index = 0): Promise<void> {
+/** Waits until the n-th preview on the page has drawn an image on `path` ('gpu' | 'cpu'). */
+export async function waitForPreview(
+  page: Page,
+  path: 'gpu' | 'cpu',
+  index = 0,
+  timeout = 60_000,
+): Promise<void> {
   await page.waitForFunction(
     ({ path, index }) => {
       const el = document.querySelectorAll('[data-probe="preview"]')[index] as
@@ -144,6 +82,22 @@ export async function waitForPreview(page: Page, path: 'gpu' | 'cpu', index = 0)
       return !!el?.rayhitProbe && el.rayhitProbe.path() === path && el.rayhitProbe.renders() > 0;
     },
     { path, index },
-    { timeout: 30_000 },
+    { timeout, polling: 50 },
   );
 }
+
+/** Waits until the precision pair has measured its first pair of images. */
+export async function waitForPair(page: Page, timeout = 60_000): Promise<void> {
+  await page.waitForFunction(
+    () => {
+      const el = document.querySelector('[data-probe="precision-pair"]') as
+        (HTMLElement & { rayhitProbe?: { counts(): unknown } }) | null;
+      return !!el?.rayhitProbe?.counts();
+    },
+    undefined,
+    { timeout, polling: 50 },
+  );
+}
+
+// tsx/esbuild name helpers leak into functions passed to page.evaluate; define a no-op.
+export const NAME_SHIM = 'globalThis.__name = globalThis.__name || ((f) => f);';

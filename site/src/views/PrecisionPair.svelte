@@ -8,7 +8,7 @@
 <script lang="ts">
   import { onMount } from 'svelte';
   import { createContext, GpuRenderer } from './preview/gpu';
-  import { attachProbe } from './preview/probe';
+  import { attachProbe, type PairCount } from './preview/probe';
   import {
     clampDistance,
     countWrong,
@@ -38,14 +38,22 @@
 
   const RESTORE_WAIT_MS = 1500;
 
-  // The slider is logarithmic: its value is log10(distance); it follows the prop, and the
-  // reader may move it.
-  let exponent = $derived(Math.log10(clampDistance(distance)));
-  const current = $derived(clampDistance(10 ** exponent));
+  // The distance in use: follows the prop, and the reader (or the probe) may set it. The slider
+  // shows log10 of it.
+  let current = $derived(clampDistance(distance));
+  const exponent = $derived(Math.log10(current));
+
+  function onSlide(e: Event): void {
+    current = clampDistance(10 ** Number((e.currentTarget as HTMLInputElement).value));
+  }
 
   let mark = $state(false);
   let path = $state<'starting' | 'gpu' | 'gpu-lost' | 'cpu'>('starting');
-  let counts = $state.raw<{ textbook: WrongCount; rtg: WrongCount } | null>(null);
+  let counts = $state.raw<{
+    textbook: WrongCount;
+    rtg: WrongCount;
+    hits: { textbook: Uint8Array; rtg: Uint8Array };
+  } | null>(null);
   let renders = 0;
 
   let root: HTMLDivElement;
@@ -93,8 +101,15 @@
     ctx.putImageData(img, 0, 0);
   }
 
-  function summary(c: WrongCount): { wrong: number; total: number; sphere: number } {
-    return { wrong: c.wrong, total: c.total, sphere: c.sphere };
+  function summary(c: WrongCount, hits: Uint8Array): PairCount {
+    return { wrong: c.wrong, total: c.total, sphere: c.sphere, hits: hashBytes(hits) };
+  }
+
+  /** FNV-1a of a byte image, as hex. */
+  function hashBytes(b: Uint8Array): string {
+    let h = 0x811c9dc5;
+    for (let i = 0; i < b.length; i++) h = Math.imul(h ^ (b[i] as number), 0x01000193);
+    return (h >>> 0).toString(16).padStart(8, '0');
   }
 
   /**
@@ -120,21 +135,33 @@
     return rgba;
   }
 
+  function gpuImage(
+    r: GpuRenderer,
+    scene: PairScene,
+    v: 'textbook' | 'rtg',
+  ): { image: HitImage; colour: Uint8Array } {
+    const data = r.readData(scene.frames[v]);
+    return { image: fromGpu(data.prim, data.t), colour: r.readColour(scene.frames[v]) };
+  }
+
   function draw(): void {
     const scene = pairScene(current);
     const rays = shaderRays(scene.basis);
     const ref = referenceImage(scene, rays);
     if (path === 'gpu' && gpu) {
-      const result = { textbook: null as WrongCount | null, rtg: null as WrongCount | null };
-      for (const v of ['textbook', 'rtg'] as const) {
-        const f = scene.frames[v];
-        const data = gpu.readData(f);
-        const colour = gpu.readColour(f);
-        const c = countWrong(fromGpu(data.prim, data.t), ref);
-        result[v] = c;
-        paint(v === 'textbook' ? leftCanvas : rightCanvas, colour, c.mask);
-      }
-      counts = { textbook: result.textbook as WrongCount, rtg: result.rtg as WrongCount };
+      const images = {
+        textbook: gpuImage(gpu, scene, 'textbook'),
+        rtg: gpuImage(gpu, scene, 'rtg'),
+      };
+      const ct = countWrong(images.textbook.image, ref);
+      const cr = countWrong(images.rtg.image, ref);
+      paint(leftCanvas, images.textbook.colour, ct.mask);
+      paint(rightCanvas, images.rtg.colour, cr.mask);
+      counts = {
+        textbook: ct,
+        rtg: cr,
+        hits: { textbook: images.textbook.image.hit, rtg: images.rtg.image.hit },
+      };
     } else if (path === 'cpu') {
       const tb = emulatedImage(scene, rays, 'textbook');
       const rt = emulatedImage(scene, rays, 'rtg');
@@ -142,7 +169,7 @@
       const cr = countWrong(rt, ref);
       paint(leftCanvas, emulatedColour(scene, tb), ct.mask);
       paint(rightCanvas, emulatedColour(scene, rt), cr.mask);
-      counts = { textbook: ct, rtg: cr };
+      counts = { textbook: ct, rtg: cr, hits: { textbook: tb.hit, rtg: rt.hit } };
     } else return;
     renders++;
   }
@@ -210,11 +237,11 @@
         counts: () =>
           counts && {
             distance: current,
-            textbook: summary(counts.textbook),
-            rtg: summary(counts.rtg),
+            textbook: summary(counts.textbook, counts.hits.textbook),
+            rtg: summary(counts.rtg, counts.hits.rtg),
           },
         setDistance: (d: number) => {
-          exponent = Math.log10(clampDistance(d));
+          current = clampDistance(d);
         },
       },
       'precision-pair',
@@ -240,7 +267,8 @@
       min={Math.log10(MIN_DISTANCE)}
       max={Math.log10(MAX_DISTANCE)}
       step="0.01"
-      bind:value={exponent}
+      value={exponent}
+      oninput={onSlide}
       aria-valuetext={`${fmtDistance(current)} radii`}
     />
     <label class="mark">
@@ -292,8 +320,8 @@
   }
   .images {
     display: grid;
-    grid-template-columns: repeat(auto-fit, minmax(min(100%, 14rem), 1fr));
-    gap: 1rem;
+    grid-template-columns: 1fr 1fr;
+    gap: 0.75rem;
     margin-top: 0.75rem;
   }
   figure {

@@ -82,6 +82,8 @@
   let firstImageMs: number | null = null;
   let lastCpu: CpuImage | null = null;
   let cpuWaiters: ((img: CpuImage) => void)[] = [];
+  /** The CPU passes drawn so far, in order (the tests check coarse comes first). */
+  const cpuPasses: ('coarse' | 'full')[] = [];
 
   // The DPR in use: the device's, capped by maxDpr and by the pixel budget.
   const scale = $derived(
@@ -150,6 +152,7 @@
       f,
       (img, pass) => {
         cpuPass = pass;
+        cpuPasses.push(pass);
         if (cpuCanvas.width !== img.width) cpuCanvas.width = img.width;
         if (cpuCanvas.height !== img.height) cpuCanvas.height = img.height;
         const ctx = cpuCanvas.getContext('2d');
@@ -283,10 +286,12 @@
     size: () => ({ width, height, cssWidth: cssW, cssHeight: cssH, dpr: scale }),
     frame: () => frame,
     renders: () => renders,
+    cpuPasses: () => [...cpuPasses],
     firstImageMs: () => firstImageMs,
     readData,
     readColour: () => (path === 'gpu' && gpu ? gpu.readColour(frame) : null),
     pixelRay: (col, row) => rayThroughPixel(basis, col, row),
+    picked: () => picked,
     pick,
     renderGpuFrames: (n) => {
       if (!gpu) throw new Error('the GPU path is not active');

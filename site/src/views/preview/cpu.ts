@@ -251,8 +251,9 @@ export function renderBand(f: Frame, y0: number, y1: number, step: number): Band
           const tMin = f.naiveShadow ? 0 : (SPAWN_REL * s) / lMax;
           shadowed = occluded(f, px, py, pz, tMin, sSol, pSol);
         }
+        const cosView = Math.abs(nx * dx + ny * dy + nz * dz) / Math.hypot(dx, dy, dz);
         const albedo =
-          prim === PRIM_SPHERE ? SPHERE_ALBEDO : planeAlbedo(px, py, pz, t * pixelSize);
+          prim === PRIM_SPHERE ? SPHERE_ALBEDO : planeAlbedo(px, py, pz, t * pixelSize, cosView);
         const kd = AMBIENT + (1 - AMBIENT) * (lit && !shadowed ? nDotL : 0);
         r = albedo[0] * kd;
         g = albedo[1] * kd;

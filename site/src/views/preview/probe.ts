@@ -11,12 +11,16 @@ export interface PreviewProbe {
   size(): { width: number; height: number; cssWidth: number; cssHeight: number; dpr: number };
   frame(): Frame;
   renders(): number;
+  /** The CPU path's passes drawn so far, in order. */
+  cpuPasses(): ('coarse' | 'full')[];
   /** performance.now() when the first image was drawn, or null. */
   firstImageMs(): number | null;
   readData(): Promise<DataImage & { path: string }>;
   /** GPU path only: renders and reads back the shaded image (RGBA8, GL row order). */
   readColour(): Uint8Array | null;
   pixelRay(col: number, row: number): PixelRay;
+  /** The pixel last picked (click or Enter) and the ray it proposed, or null. */
+  picked(): { col: number; row: number; ray: PixelRay } | null;
   pick(col: number, row: number): void;
   /** GPU path only: draws n frames, each waited for; returns the total milliseconds. */
   renderGpuFrames(n: number): number;
@@ -26,14 +30,22 @@ export interface PreviewProbe {
 
 const KEY = 'rayhitProbe';
 
+export interface PairCount {
+  wrong: number;
+  total: number;
+  sphere: number;
+  /** A hash of the per-pixel hit image, to compare the GPU and CPU paths pixel for pixel. */
+  hits: string;
+}
+
 /** The precision pair's handle: the measured counts, and the distance to set. */
 export interface PairProbe {
   path(): string;
   renders(): number;
   counts(): {
     distance: number;
-    textbook: { wrong: number; total: number; sphere: number };
-    rtg: { wrong: number; total: number; sphere: number };
+    textbook: PairCount;
+    rtg: PairCount;
   } | null;
   setDistance(d: number): void;
 }

@@ -60,6 +60,11 @@ int traceScene(vec3 o, vec3 d, float tMin, float tMax, out RayHit nearest) {
   return p.hit ? PRIM_PLANE : PRIM_NONE;
 }
 
+// shading.ts checkerFade: a pixel's footprint on the plane, foreshortened by the view angle.
+float checkerFade(float footprint, float cosView) {
+  return clamp((footprint / max(cosView, 0.05) - 0.15) / 0.35, 0.0, 1.0);
+}
+
 vec3 sky(vec3 d) {
   float s = 0.5 + 0.5 * d.y / length(d);
   return SKY_HORIZON + (SKY_ZENITH - SKY_HORIZON) * s;
@@ -103,7 +108,7 @@ Shaded shadePixel(vec2 frag) {
   if (prim == PRIM_PLANE) {
     vec3 cell = floor(p);
     vec3 c = mod(cell.x + cell.y + cell.z, 2.0) == 0.0 ? PLANE_LIGHT : PLANE_DARK;
-    float fade = clamp((h.t * length(uDx) - 0.15) / 0.35, 0.0, 1.0);
+    float fade = checkerFade(h.t * length(uDx), abs(dot(h.normal, d)) / length(d));
     albedo = mix(c, PLANE_MEAN, fade);
   }
   float k = AMBIENT + (1.0 - AMBIENT) * ((lit && !shadowed) ? nDotL : 0.0);

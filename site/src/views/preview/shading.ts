@@ -42,17 +42,24 @@ export function checker(x: number, y: number, z: number): boolean {
 
 /**
  * How much of the checker to fade to its mean where a pixel covers a large part of a cell (a
- * cheap stand-in for filtering, so the far plane is grey, not moiré): 0 for a pixel footprint
- * below 0.15 cells, 1 above 0.5. The footprint is t·‖Δx‖, the world size of a pixel at t.
+ * cheap stand-in for filtering, so the far plane is grey, not moiré): 0 below 0.15 cells, 1
+ * above 0.5. The footprint is t·‖Δx‖ (a pixel's size at depth t), stretched by 1/cos of the
+ * angle between the view ray and the plane's normal (floored at 0.05).
  */
-export function checkerFade(footprint: number): number {
-  return Math.min(1, Math.max(0, (footprint - 0.15) / 0.35));
+export function checkerFade(footprint: number, cosView: number): number {
+  return Math.min(1, Math.max(0, (footprint / Math.max(cosView, 0.05) - 0.15) / 0.35));
 }
 
-/** The plane's albedo at a point seen with the given pixel footprint. */
-export function planeAlbedo(x: number, y: number, z: number, footprint: number): RGB {
+/** The plane's albedo at a point seen with the given pixel footprint and view angle. */
+export function planeAlbedo(
+  x: number,
+  y: number,
+  z: number,
+  footprint: number,
+  cosView: number,
+): RGB {
   const c = checker(x, y, z) ? PLANE_LIGHT : PLANE_DARK;
-  const f = checkerFade(footprint);
+  const f = checkerFade(footprint, cosView);
   return [
     c[0] + (PLANE_MEAN[0] - c[0]) * f,
     c[1] + (PLANE_MEAN[1] - c[1]) * f,
