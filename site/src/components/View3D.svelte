@@ -1,6 +1,8 @@
 <script lang="ts">
-  // The 3D view, loaded after the first render: three.js is the largest dependency, and the
-  // derivations and numbers do not need it. Until it arrives a placeholder keeps the space.
+  // The 3D view, loaded after the first render (three.js is the largest dependency, and the
+  // derivations do not need it) and mounted when it first comes near the viewport. While it is
+  // off screen it keeps its last model, so a change elsewhere costs it no WebGL frame; it
+  // catches up as soon as it is visible again.
   import { onMount, type Component } from 'svelte';
   import type { Propose, ViewModel } from '../views/types';
 
@@ -9,28 +11,45 @@
 
   let View: Component<Props> | null = $state.raw(null);
   let failed: string | null = $state(null);
+  let visible = $state(false);
+  let box: HTMLDivElement | undefined = $state();
+  let last: ViewModel | null = null;
 
-  let shared: Promise<Component<Props>> | null = null;
-  function load(): Promise<Component<Props>> {
-    shared ??= import('../views/Scene3D.svelte').then((m) => m.default as Component<Props>);
-    return shared;
-  }
+  const shown = $derived.by(() => {
+    if (visible || last === null) last = model;
+    return last;
+  });
 
   onMount(() => {
-    load().then(
-      (c) => (View = c),
-      (e: unknown) => (failed = e instanceof Error ? e.message : String(e)),
+    if (!box) return;
+    let started = false;
+    const io = new IntersectionObserver(
+      (entries) => {
+        visible = entries.some((e) => e.isIntersecting);
+        if (visible && !started) {
+          started = true;
+          import('../views/Scene3D.svelte').then(
+            (m) => (View = m.default as Component<Props>),
+            (e: unknown) => (failed = e instanceof Error ? e.message : String(e)),
+          );
+        }
+      },
+      { rootMargin: '200px 0px' },
     );
+    io.observe(box);
+    return () => io.disconnect();
   });
 </script>
 
-{#if View}
-  <View {model} {propose} {label} />
-{:else}
-  <div class="placeholder">
-    <p>{failed ? `The 3D view could not be loaded (${failed}).` : 'Loading the 3D view…'}</p>
-  </div>
-{/if}
+<div class="view3d" bind:this={box}>
+  {#if View}
+    <View model={shown} {propose} {label} />
+  {:else}
+    <div class="placeholder">
+      <p>{failed ? `The 3D view could not be loaded (${failed}).` : 'Loading the 3D view…'}</p>
+    </div>
+  {/if}
+</div>
 
 <style>
   .placeholder {

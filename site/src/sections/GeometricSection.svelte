@@ -2,6 +2,10 @@
   import View3D from '../components/View3D.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
+  import VecField from '../components/VecField.svelte';
+  import NumberField from '../components/NumberField.svelte';
+  import { sym } from '../derivation/colors';
+  import { NUM_SPECS } from '../state/scene';
   import { geometricDerivation } from '../derivation/geometric';
   import { sphereDerivation } from '../derivation/sphere';
   import { geometricView } from '../derivation/views';
@@ -38,9 +42,31 @@
       />
       <p class="summary" aria-live={ui.active === 'geometric' ? 'polite' : 'off'}>{g.summary}</p>
       <p class="prose">
-        The scene is the one from section 4: drag C, r or the ray there or here, and both
+        The scene is the one from section 4: change C, r or the ray there or here, and both
         derivations follow.
       </p>
+      <VecField
+        path="sphere.center"
+        value={store.current.sphere.center}
+        legend="centre"
+        tex={sym('C')}
+      />
+      <div class="controls-row">
+        <NumberField
+          path="sphere.radius"
+          spec={NUM_SPECS['sphere.radius']}
+          label="radius r"
+          labelTex="radius r"
+          value={store.current.sphere.radius}
+        />
+      </div>
+      <VecField path="ray.origin" value={store.current.ray.origin} legend="origin" tex={sym('O')} />
+      <VecField
+        path="ray.direction"
+        value={store.current.ray.direction}
+        legend="direction"
+        tex={sym('D')}
+      />
     </div>
   </div>
 </section>
