@@ -18,9 +18,11 @@ import time
 from array import array
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "ports" / "python" / "src"))
+sys.path.insert(
+    0, str(Path(__file__).resolve().parents[2] / "ports" / "python" / "src")
+)
 
-from rayhit import intersect_ray_plane, intersect_ray_sphere  # noqa: E402
+from rayhit import intersect_ray_plane, intersect_ray_sphere
 
 
 def main() -> int:
@@ -30,7 +32,10 @@ def main() -> int:
     values = array("d")
     raw = Path(sys.argv[1]).read_bytes()
     if not raw or len(raw) % 48:
-        print(f"bench: {sys.argv[1]}: {len(raw)} bytes is not a positive multiple of 48", file=sys.stderr)
+        print(
+            f"bench: {sys.argv[1]}: {len(raw)} bytes is not a positive multiple of 48",
+            file=sys.stderr,
+        )
         return 2
     values.frombytes(raw)
     if sys.byteorder != "little":
