@@ -37,8 +37,9 @@ describe('intersectRaySphere agrees with the exact oracle', () => {
       fc.assert(
         fc.property(fam.arb, (input) => {
           const got = answerOf(intersectRaySphere(...sphereArgs(input)));
-          const { verdict, solution } = judgeSphere(input, got);
-          stats.add(verdict, solution.result.hit, input);
+          const j = judgeSphere(input, got);
+          const verdict = j.verdict;
+          stats.add(verdict, j, input);
           if (verdict.why) throw new Error(`${verdict.why}\n  input: ${JSON.stringify(input)}`);
         }),
         { seed: SEED, numRuns: fam.runs },
@@ -55,8 +56,9 @@ describe('intersectRayPlane agrees with the exact oracle', () => {
       fc.assert(
         fc.property(fam.arb, (input) => {
           const got = answerOf(intersectRayPlane(...planeArgs(input)));
-          const { verdict, solution } = judgePlane(input, got);
-          stats.add(verdict, solution.result.hit, input);
+          const j = judgePlane(input, got);
+          const verdict = j.verdict;
+          stats.add(verdict, j, input);
           if (verdict.why) throw new Error(`${verdict.why}\n  input: ${JSON.stringify(input)}`);
         }),
         { seed: SEED, numRuns: fam.runs },

@@ -149,14 +149,20 @@ export class FamilyStats {
   hits = 0;
   banded = 0;
   worstUlps = 0;
+  /** worst ulps among well-conditioned hits (sphere ρ ≥ 1/4, plane κ ≥ 1/4): no widening */
+  worstUlpsWell = 0;
   worstRatio = 0;
   worstInput = '';
 
-  add(vd: Verdict, hit: boolean, input: unknown): void {
+  add(vd: Verdict, j: Judged, input: unknown): void {
     this.cases++;
+    const hit = j.solution.result.hit;
     if (hit && !vd.banded) this.hits++;
     if (vd.banded) this.banded++;
     if (vd.errUlps > this.worstUlps) this.worstUlps = vd.errUlps;
+    const sol = j.solution as { rho?: number; kappa?: number };
+    const cond = sol.rho !== undefined ? Math.abs(sol.rho) : (sol.kappa ?? 0);
+    if (cond >= 0.25 && vd.errUlps > this.worstUlpsWell) this.worstUlpsWell = vd.errUlps;
     if (vd.ratio > this.worstRatio) {
       this.worstRatio = vd.ratio;
       this.worstInput = JSON.stringify(input);
@@ -171,15 +177,18 @@ export function formatTable(title: string, rows: [string, FamilyStats][]): strin
     'cases',
     'hits',
     'banded',
-    'worst |Δt|·|D| (ulps of scale)',
+    'worst ulps (ρ or κ ≥ 1/4)',
+    'worst ulps (all)',
     'worst / bound',
   ];
+  const num = (x: number): string => (x < 10 ? x.toFixed(2) : x.toPrecision(3));
   const body = rows.map(([name, s]) => [
     name,
     String(s.cases),
     String(s.hits),
     String(s.banded),
-    s.worstUlps < 10 ? s.worstUlps.toFixed(2) : s.worstUlps.toPrecision(3),
+    num(s.worstUlpsWell),
+    num(s.worstUlps),
     s.worstRatio < 1000 ? s.worstRatio.toFixed(4) : s.worstRatio.toPrecision(3),
   ]);
   const widths = head.map((h, i) => Math.max(h.length, ...body.map((r) => r[i]!.length)));
@@ -187,9 +196,6 @@ export function formatTable(title: string, rows: [string, FamilyStats][]): strin
     '| ' +
     r.map((c, i) => (i === 0 ? c.padEnd(widths[i]!) : c.padStart(widths[i]!))).join(' | ') +
     ' |';
-  const sep =
-    '|' +
-    widths.map((w, i) => (i === 0 ? '-'.repeat(w + 1) + '-' : '-'.repeat(w + 1) + ':')).join('|') +
-    '|';
+  const sep = '|' + widths.map((w, i) => '-'.repeat(w + 1) + (i === 0 ? '-' : ':')).join('|') + '|';
   return [title, line(head), sep, ...body.map(line)].join('\n');
 }
