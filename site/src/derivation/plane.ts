@@ -25,9 +25,12 @@ export function planeCaseWhy(s: PlaneSteps): string {
     case 'hit':
       return 't lies in [tMin, tMax]: the ray hits the plane.';
     case 'parallel':
-      return s.denom === 0
-        ? 'D·n = 0 and the origin is off the plane: the ray never reaches it (an unchecked division gives ±∞, which would pass t ≥ tMin as a false hit).'
-        : 'D·n is so small that the quotient is not a finite number: the ray is parallel to within rounding, and no finite t exists.';
+      if (s.denom !== 0) {
+        return 'D·n is so small that the quotient is not a finite number: the ray is parallel to within rounding, and no finite t exists.';
+      }
+      return s.tRaw === Infinity
+        ? 'D·n = 0 and the origin is off the plane: the ray never reaches it. Unchecked, the division gives +∞, which passes t ≥ tMin: a false hit at infinity.'
+        : 'D·n = 0 and the origin is off the plane: the ray never reaches it. Unchecked, the division gives −∞ here (rejected as behind by luck); flip n or the sign of zero and it is +∞, a false hit.';
     case 'in-plane':
       return 'D·n = 0 and n·(P₀ − O) = 0: the whole ray lies in the plane, every t solves the equation (0/0 = NaN if unchecked), so there is no single hit.';
     case 'behind':
@@ -150,9 +153,11 @@ export function planeDerivation(scene: Scene): PlaneDerivation {
       title: 'Isolate t: one division, no quadratic',
       sym: `${T} = \\dfrac{(${P0} - ${O})\\cdot${N}}{${D}\\cdot${N}}`,
       num: `${T} = \\dfrac{${fmt(s.numer)}}{${fmt(s.denom)}} = ${fmt(s.tRaw)}`,
-      why: denomZero
-        ? 'Division by zero is not a compile error: IEEE 754 gives ±∞ (or NaN for 0/0) at run time, and ∞ ≥ tMin would count as a hit if unchecked — so test D·n = 0 first.'
-        : 'The equation is linear in t, so it has exactly one solution when D·n ≠ 0.',
+      why: !denomZero
+        ? 'The equation is linear in t, so it has exactly one solution when D·n ≠ 0.'
+        : Number.isNaN(s.tRaw)
+          ? 'Division by zero is not a compile error: 0/0 is NaN at run time, and NaN fails every comparison, so an unchecked program silently calls it a miss — test D·n = 0 first.'
+          : 'Division by zero is not a compile error: IEEE 754 gives ±∞ at run time (the sign follows the signs of the numerator and of the zero), and +∞ ≥ tMin would count as a hit if unchecked — test D·n = 0 first.',
       terms: ['t', 'P0', 'O', 'n', 'D'],
     },
     {
