@@ -1790,6 +1790,58 @@ function planeCases(): Built[] {
     P5,
     Zp,
   );
+  // Found by the property tests: normals whose components span 1e-150 … 1e141 (all inside the
+  // domain) lose n·(P0 − O) or n·D to underflow when n is rescaled as a whole.
+  P(
+    {
+      id: 'plane/regression-normal-span-1e-150-1e117',
+      comment: 'n = (0, -1e-150, -1e117): n·(P0 - O) = 1e-300 must survive, t = 1e-147 (not 0)',
+      flags: ['regression', 'extreme-magnitude'],
+      want: 'hit',
+    },
+    Z,
+    [0, -0.001, 0],
+    [0, -1e-150, 0],
+    [0, -1e-150, -1e117],
+  );
+  P(
+    {
+      id: 'plane/regression-normal-span-1e-150-1e86',
+      comment: 'n = (0, 1e-150, 1e86): the plane is behind (t = -1e-147), not a hit',
+      flags: ['regression', 'extreme-magnitude'],
+      want: 'behind',
+    },
+    Z,
+    [0, 0.001, 0],
+    [0, -1e-150, 0],
+    [0, 1e-150, 1e86],
+  );
+  P(
+    {
+      id: 'plane/regression-normal-span-1e-150-1e61',
+      comment:
+        'n and D with components 1e-150 and 1e61: n·D = 1e-300 is not 0, the plane is behind (not parallel)',
+      flags: ['regression', 'extreme-magnitude'],
+      want: 'behind',
+    },
+    Z,
+    [1e-150, 0, 1e61],
+    [0, 1e-150, 0],
+    [1e-150, -1e61, 0],
+  );
+  P(
+    {
+      id: 'plane/regression-normal-span-1e141-1e-150',
+      comment:
+        'n = (0, -1e141, -1e-150), D·n = 0: the origin is 1e-300 off the plane, so parallel (not in-plane)',
+      flags: ['regression', 'extreme-magnitude'],
+      want: 'parallel',
+    },
+    Z,
+    [0.001, 0, 0],
+    [0, 0, 1e-150],
+    [0, -1e141, -1e-150],
+  );
   P(
     {
       id: 'plane/regression-fixed-tmin-0.001',
