@@ -6,6 +6,8 @@
 //    two differ only where a float32 and a float64 ray straddle an edge.
 //  - depth: |t_shader − t_library| ≤ 64 float32 ulps of the scene's scale, 64·2⁻²⁴·(‖E‖∞ +
 //    t‖D‖∞)/‖D‖∞ — the shader forms D in float32 and runs float32 kernels.
+//  - shadows, GPU vs CPU: ≥ 99.9% the same with the spawn tMin rule (float32 vs float64 rays
+//    leave the same surfaces); with tMin = 0 the plane's shadowed share grows by > 5 points.
 //  - precision pair at 4096 radii: textbook ≥ 50% of pixels wrong, RTG ≤ 0.1% (measured: 94%
 //    and 0%).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -124,6 +126,8 @@ describe('the preview on the GPU agrees with the CPU fallback', () => {
     );
     expect(a.gpuPath).toBe('gpu');
     expect(a.samePrim / a.n).toBeGreaterThanOrEqual(0.995);
+    // With the spawn rule the float32 shadows are the float64 ones: no acne on the GPU.
+    expect(a.sameShadow / a.n).toBeGreaterThanOrEqual(0.999);
     expect(allProblems(problems)).toEqual([]);
   });
 

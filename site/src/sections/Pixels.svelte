@@ -6,7 +6,7 @@
   import { store } from '../state/store.svelte';
   import Preview from '../views/Preview.svelte';
   import { DEFAULT_OPTIONS, type PreviewOptions } from '../views/preview/frame';
-  import { SPAWN_ULPS } from '../views/preview/shading';
+  import { SPAWN_K } from '../views/preview/shading';
   import type { HandlePath, V3 } from '../views/types';
 
   let ellipsoid = $state(false);
@@ -35,11 +35,13 @@
     shades the hit with Lambert's cosine law.
   </p>
   <p>
-    A second ray from the hit point towards the light decides the shadow. Started at t = 0 it may
-    hit the surface it leaves, because the hit point is rounded and sits a hair below the surface
-    half the time: shadow acne. The preview starts it at tMin = {SPAWN_ULPS}·2⁻²⁴·(‖E‖∞ + t‖D‖∞), a
-    few hundred float32 ulps of the hit point's own size, which scales with the scene instead of a
-    fixed 0.001.
+    A second ray from the hit point P towards the light decides the shadow. Started at t = 0 it may
+    hit the surface it leaves: P is rounded, and half the time it sits a hair below the surface —
+    shadow acne, the speckle the first checkbox shows. The preview starts it at tMin = {SPAWN_K}·ulp(|E|
+    + |P| + |C| + r)/(n·l) (|P₀| in place of |C| + r on the plane), the rule the library's tests
+    prove for secondary rays, here with float32's ulp: it grows with the size of the numbers that
+    were rounded and with how grazing the new ray leaves, instead of a fixed 0.001 that is too small
+    far from the origin and too big near it.
   </p>
   <div class="controls">
     <label><input type="checkbox" bind:checked={naiveShadow} /> naive shadow rays (tMin = 0)</label>

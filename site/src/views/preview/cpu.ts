@@ -19,10 +19,10 @@ import {
   PRIM_NONE,
   PRIM_PLANE,
   PRIM_SPHERE,
-  SPAWN_REL,
   SPHERE_ALBEDO,
   planeAlbedo,
   sky,
+  spawnTMin,
 } from './shading';
 
 /** Rows [y0, y1) of the image (GL order, row 0 at the bottom), every pixel filled. */
@@ -207,9 +207,8 @@ export function renderBand(f: Frame, y0: number, y1: number, step: number): Band
   const sSol = newSphereSolution();
   const pSol = newPlaneSolution();
   const L = f.light;
-  const lMax = Math.max(Math.abs(L.x), Math.abs(L.y), Math.abs(L.z));
   const pixelSize = Math.hypot(ex.x, ex.y, ex.z);
-  const oMax = Math.max(Math.abs(eye.x), Math.abs(eye.y), Math.abs(eye.z));
+  const eyeLen = Math.hypot(eye.x, eye.y, eye.z);
 
   for (let j = 0; j < rows; j++) {
     for (let i = 0; i < cols; i++) {
@@ -247,8 +246,9 @@ export function renderBand(f: Frame, y0: number, y1: number, step: number): Band
         const nDotL = nx * L.x + ny * L.y + nz * L.z;
         const lit = nDotL > 0;
         if (lit && f.shadows) {
-          const s = oMax + t * Math.max(Math.abs(dx), Math.abs(dy), Math.abs(dz));
-          const tMin = f.naiveShadow ? 0 : (SPAWN_REL * s) / lMax;
+          const s =
+            eyeLen + Math.hypot(px, py, pz) + (prim === PRIM_SPHERE ? f.sphereScale : f.planeScale);
+          const tMin = f.naiveShadow ? 0 : spawnTMin(s, nDotL);
           shadowed = occluded(f, px, py, pz, tMin, sSol, pSol);
         }
         const cosView = Math.abs(nx * dx + ny * dy + nz * dz) / Math.hypot(dx, dy, dz);

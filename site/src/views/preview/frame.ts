@@ -38,6 +38,9 @@ export interface Frame {
   readonly worldToObject: readonly number[];
   readonly plane: { readonly point: V; readonly normal: V } | null;
   readonly light: V;
+  /** Sizes for the spawn rule (shading.ts spawnTMin): |C| + r, and |P₀|. */
+  readonly sphereScale: number;
+  readonly planeScale: number;
   readonly naiveShadow: boolean;
   readonly variant: 0 | 1;
   readonly shadows: boolean;
@@ -65,6 +68,8 @@ export function frameFor(
   let shape: 0 | 1 = 0;
   let worldToObject: readonly number[] = IDENTITY;
   let error: string | null = null;
+  const c = scene.sphere.center;
+  let sphereScale = Math.hypot(c.x, c.y, c.z) + scene.sphere.radius;
   if (options.shape === 'ellipsoid') {
     const m = mat4Compose(scene.transform.translate, scene.transform.rotate, scene.transform.scale);
     const inv = mat4Invert(m);
@@ -72,6 +77,12 @@ export function frameFor(
     else {
       shape = 1;
       worldToObject = inv;
+      // The ellipsoid's centre is M's translation; its largest semi-axis the longest column.
+      const col = (j: number): number =>
+        Math.hypot(m[j * 4] as number, m[j * 4 + 1] as number, m[j * 4 + 2] as number);
+      sphereScale =
+        Math.hypot(m[12] as number, m[13] as number, m[14] as number) +
+        Math.max(col(0), col(1), col(2));
     }
   }
   return {
@@ -83,6 +94,8 @@ export function frameFor(
       worldToObject,
       plane: options.showPlane ? scene.plane : null,
       light: LIGHT,
+      sphereScale,
+      planeScale: Math.hypot(scene.plane.point.x, scene.plane.point.y, scene.plane.point.z),
       naiveShadow: options.naiveShadow,
       variant: options.variant === 'textbook' ? 1 : 0,
       shadows: options.shadows,

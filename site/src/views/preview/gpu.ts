@@ -29,6 +29,8 @@ const UNIFORMS = [
   'uPlanePoint',
   'uPlaneNormal',
   'uLight',
+  'uSphereScale',
+  'uPlaneScale',
 ] as const;
 
 function keyOf(f: Frame, kind: 'colour' | 'data'): ProgramKey {
@@ -137,6 +139,8 @@ export class GpuRenderer {
     gl.uniform3f(u('uPlanePoint'), pl.point.x, pl.point.y, pl.point.z);
     gl.uniform3f(u('uPlaneNormal'), pl.normal.x, pl.normal.y, pl.normal.z);
     gl.uniform3f(u('uLight'), f.light.x, f.light.y, f.light.z);
+    gl.uniform1f(u('uSphereScale'), f.sphereScale);
+    gl.uniform1f(u('uPlaneScale'), f.planeScale);
   }
 
   #draw(p: Program, f: Frame): void {

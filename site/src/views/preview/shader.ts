@@ -22,6 +22,8 @@ uniform mat4 uWorldToObject; // SHAPE 1: the unit sphere placed by M, given M⁻
 uniform vec3 uPlanePoint;
 uniform vec3 uPlaneNormal;
 uniform vec3 uLight; // unit, towards the light
+uniform float uSphereScale; // |C| + r (the ellipsoid: |M's translation| + its largest axis)
+uniform float uPlaneScale; // |P₀|
 // The options are compile-time constants (SHAPE, VARIANT, PLANE_ON, SHADOWS, NAIVE_SHADOW),
 // one program per combination: a software rasteriser runs both sides of a branch it cannot
 // prove uniform, so dead paths would cost as much as live ones.
@@ -65,6 +67,11 @@ float checkerFade(float footprint, float cosView) {
   return clamp((footprint / max(cosView, 0.05) - 0.15) / 0.35, 0.0, 1.0);
 }
 
+// The float32 ulp of s > 0: its exponent bits, times 2^-23 (shading.ts ulp32).
+float spawnUlp(float s) {
+  return uintBitsToFloat(floatBitsToUint(s) & 0x7f800000u) * 1.1920928955078125e-7;
+}
+
 vec3 sky(vec3 d) {
   float s = 0.5 + 0.5 * d.y / length(d);
   return SKY_HORIZON + (SKY_ZENITH - SKY_HORIZON) * s;
@@ -94,11 +101,8 @@ Shaded shadePixel(vec2 frag) {
 #if NAIVE_SHADOW == 1
     float tMin = 0.0;
 #else
-    vec3 ao = abs(o);
-    vec3 ad = abs(d);
-    vec3 al = abs(uLight);
-    float s = max(ao.x, max(ao.y, ao.z)) + h.t * max(ad.x, max(ad.y, ad.z));
-    float tMin = SPAWN_REL * s / max(al.x, max(al.y, al.z));
+    float s = length(o) + length(p) + (prim == PRIM_SPHERE ? uSphereScale : uPlaneScale);
+    float tMin = SPAWN_K * spawnUlp(s) / nDotL;
 #endif
     RayHit blocker;
     shadowed = traceScene(p, uLight, tMin, rayhitInfinity(), blocker) != PRIM_NONE;

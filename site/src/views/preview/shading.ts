@@ -22,17 +22,27 @@ export const PRIM_PLANE = 1;
 export const PRIM_SPHERE = 2;
 
 /**
- * The shadow ray's tMin, the offset rule the README recommends for secondary rays: the spawn
- * point P = O + tD carries float32 rounding of a few ulps of the magnitude of its terms,
- * s = ‖O‖∞ + t‖D‖∞, so the ray starts SPAWN_ULPS · 2⁻²⁴ · s / ‖L‖∞ along its direction L — far
- * enough that it cannot re-hit the surface it leaves, scale free (no fixed 0.001), and the
- * same on the GPU (float32) and the CPU (float64, where it is generous).
+ * The shadow ray's tMin: the rule the library's tests settle for secondary rays (see
+ * packages/rayhit/test/metamorphic.test.ts), K·ulp(s)/|N·L| with K = 64, N the unit normal at
+ * the hit point P, L the new ray's direction and s = |E| + |P| + (|C| + r for the sphere,
+ * |P₀| for the plane), E the primary ray's origin — P = E + tD carries rounding of that size.
+ * Here ulp is float32's (the shader's precision), and the CPU path uses the same value so
+ * both paths shadow the same pixels. Scale free: no fixed 0.001.
  */
-export const SPAWN_ULPS = 512;
-export const SPAWN_REL = SPAWN_ULPS * 2 ** -24;
+export const SPAWN_K = 64;
 
-export function spawnTMin(originMax: number, t: number, dirMax: number, lightMax: number): number {
-  return (SPAWN_REL * (originMax + t * dirMax)) / lightMax;
+const f32 = new Float32Array(1);
+const u32 = new Uint32Array(f32.buffer);
+
+/** The float32 ulp of s > 0 (its exponent's unit in the last place), as the shader computes it. */
+export function ulp32(s: number): number {
+  f32[0] = s;
+  u32[0] = (u32[0] as number) & 0x7f800000;
+  return (f32[0] as number) * 2 ** -23;
+}
+
+export function spawnTMin(s: number, nDotL: number): number {
+  return (SPAWN_K * ulp32(s)) / Math.abs(nDotL);
 }
 
 /** The plane's checker: parity of the unit cell the point is in. */
@@ -94,7 +104,7 @@ export function shadingGlsl(): string {
     `const vec3 SKY_HORIZON = ${v(SKY_HORIZON)};`,
     `const vec3 SKY_ZENITH = ${v(SKY_ZENITH)};`,
     `const float AMBIENT = ${AMBIENT.toFixed(6)};`,
-    `const float SPAWN_REL = ${SPAWN_REL.toPrecision(17)};`,
+    `const float SPAWN_K = ${SPAWN_K.toFixed(1)};`,
     `const int PRIM_NONE = ${PRIM_NONE};`,
     `const int PRIM_PLANE = ${PRIM_PLANE};`,
     `const int PRIM_SPHERE = ${PRIM_SPHERE};`,
