@@ -31,26 +31,31 @@
     library (and every port) returns.
   </p>
   <div class="wrap">
-    <table>
-      <thead>
-        <tr>
-          <th scope="col">case</th>
-          <th scope="col">condition</th>
-          <th scope="col">result</th>
-          <th scope="col">reason</th>
-          <th scope="col">section</th>
+    <!-- svelte-ignore a11y_no_redundant_roles (display: block on a phone drops implicit table roles) -->
+    <table role="table">
+      <!-- svelte-ignore a11y_no_redundant_roles (display: block on a phone drops implicit table roles) -->
+      <thead role="rowgroup">
+        <!-- svelte-ignore a11y_no_redundant_roles (display: block on a phone drops implicit table roles) -->
+        <tr role="row">
+          <th role="columnheader" scope="col">case</th>
+          <th role="columnheader" scope="col">condition</th>
+          <th role="columnheader" scope="col">result</th>
+          <th role="columnheader" scope="col">reason</th>
+          <th role="columnheader" scope="col">section</th>
         </tr>
       </thead>
-      <tbody>
+      <!-- svelte-ignore a11y_no_redundant_roles (display: block on a phone drops implicit table roles) -->
+      <tbody role="rowgroup">
         {#each PRESETS as p (p.id)}
-          <tr class:current={store.presetId === p.id}>
-            <th scope="row">
+          <!-- svelte-ignore a11y_no_redundant_roles (display: block on a phone drops implicit table roles) -->
+          <tr role="row" class:current={store.presetId === p.id}>
+            <th role="rowheader" scope="row">
               <button type="button" data-cheat={p.id} onclick={() => load(p)}>{p.title}</button>
             </th>
-            <td>{p.condition}</td>
-            <td>{p.result}</td>
-            <td><code>{p.reason}</code></td>
-            <td>{SECTION_NAME[p.section]}</td>
+            <td role="cell" data-label="condition">{p.condition}</td>
+            <td role="cell" data-label="result">{p.result}</td>
+            <td role="cell" data-label="reason"><code>{p.reason}</code></td>
+            <td role="cell" data-label="section">{SECTION_NAME[p.section]}</td>
           </tr>
         {/each}
       </tbody>
@@ -74,6 +79,41 @@
     vertical-align: top;
     border-bottom: 1px solid var(--border);
     padding: 0.35rem 0.5rem;
+  }
+  /* A phone gets one card per case; the explicit roles keep it a table for assistive tech. */
+  @media (max-width: 640px) {
+    table {
+      min-width: 0;
+    }
+    thead {
+      position: absolute;
+      width: 1px;
+      height: 1px;
+      overflow: hidden;
+      clip-path: inset(50%);
+    }
+    tbody,
+    tr,
+    th,
+    td {
+      display: block;
+    }
+    tr {
+      border: 1px solid var(--border);
+      border-radius: 0.4rem;
+      margin: 0 0 0.5rem;
+      padding: 0.25rem 0.5rem;
+    }
+    th,
+    td {
+      border: none;
+      padding: 0.1rem 0;
+    }
+    td::before {
+      content: attr(data-label) ': ';
+      color: var(--muted);
+      font-size: 0.85rem;
+    }
   }
   tr.current {
     background: var(--highlight);
