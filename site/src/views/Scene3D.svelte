@@ -77,8 +77,8 @@
     canvas.addEventListener('webglcontextlost', lost);
     canvas.addEventListener('webglcontextrestored', restored);
     const resize = (): void => {
-      const r = el.getBoundingClientRect();
-      s.setSize(r.width, r.height, window.devicePixelRatio || 1);
+      // The padding box (inside the border) is what the canvas fills.
+      s.setSize(el.clientWidth, el.clientHeight, window.devicePixelRatio || 1);
     };
     const ro = new ResizeObserver(resize);
     ro.observe(el);

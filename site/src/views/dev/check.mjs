@@ -106,6 +106,31 @@ for (const [query, name] of shots)
     await context.close();
   }
 
+// Every preset in every view kind: no console error, no NaN in a label or an SVG attribute.
+{
+  const { context, page } = await open('', { width: 1000, height: 800 }, { wait: 300 });
+  const ids = await page.locator('select').first().locator('option').allTextContents();
+  await context.close();
+  for (const id of ids)
+    for (const view of ['ray', 'plane', 'transform', 'sphere', 'geometric']) {
+      const q = `preset=${id}&view=${view}`;
+      const { context: c, page: p } = await open(q, { width: 800, height: 700 }, { wait: 250 });
+      const bad = await p.evaluate(() => {
+        const out = [];
+        for (const el of document.querySelectorAll('svg *'))
+          for (const a of el.getAttributeNames())
+            if (/NaN|Infinity/.test(el.getAttribute(a) ?? '')) out.push(`${el.tagName} ${a}`);
+        for (const el of document.querySelectorAll('.overlay .label'))
+          if (/NaN/.test(el.style.transform)) out.push(`label ${el.textContent}`);
+        return out;
+      });
+      if (bad.length) problems.push(`${q}: non-finite coordinates: ${bad.slice(0, 5).join(', ')}`);
+      if (id === 'plane-near-parallel' || id === 'invalid-input' || id === 'plane-overflow')
+        await p.screenshot({ path: join(out, `${id}-${view}.png`) });
+      await c.close();
+    }
+}
+
 // A mouse drag of the O handle must propose new origins; orbit controls must not move instead.
 {
   const { context, page } = await open('preset=sphere-two-roots&view=sphere', {

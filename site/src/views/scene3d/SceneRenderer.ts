@@ -104,6 +104,8 @@ export class SceneRenderer {
   private model: ViewModel | null = null;
   private bounds: Bounds = { center: v3(0, 0, 0), radius: 1 };
   private framed: Bounds | null = null;
+  /** The reader orbited or zoomed since the last framing: a resize then keeps their camera. */
+  private userMoved = false;
   private width = 1;
   private height = 1;
   private pending = 0;
@@ -144,6 +146,7 @@ export class SceneRenderer {
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.enableDamping = false;
     this.controls.addEventListener('change', () => this.requestRender());
+    this.controls.addEventListener('start', () => (this.userMoved = true));
   }
 
   get contextLost(): boolean {
@@ -169,7 +172,7 @@ export class SceneRenderer {
     this.renderer.setPixelRatio(Math.min(2, Math.max(1, dpr)));
     this.renderer.setSize(this.width, this.height, false);
     this.camera.aspect = this.width / this.height;
-    if (this.framed) this.frame(this.framed);
+    if (this.framed && !this.userMoved) this.frame(this.framed);
     this.requestRender();
   }
 
@@ -279,6 +282,7 @@ export class SceneRenderer {
 
   private frame(b: Bounds): void {
     this.framed = b;
+    this.userMoved = false;
     const half = ((FOV / 2) * Math.PI) / 180;
     const hHalf = Math.atan(Math.tan(half) * this.camera.aspect);
     const dist = (b.radius / Math.sin(Math.min(half, hHalf))) * 1.12; // a margin for labels

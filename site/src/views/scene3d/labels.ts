@@ -51,11 +51,16 @@ export class LabelLayer {
     const placed: Array<{ x: number; y: number; w: number }> = [];
     const covers = (x: number, y: number, w: number): boolean =>
       placed.some((q) => x < q.x + q.w + 4 && q.x < x + w + 4 && Math.abs(q.y - y) < CROWD_Y);
-    shown.forEach(({ s, x, y: y0, handle }, i) => {
+    shown.forEach(({ s, x: x0, y: y0, handle }, i) => {
       const w = widths[i] ?? 0;
+      let x = x0;
       let y = y0;
-      // Handles keep their spot; other labels step down past any label they would cover.
-      if (!handle) for (let k = 0; k < 6 && covers(x, y, w); k++) y += CROWD_Y;
+      // Handle labels step right past one another (two handles can share a point); other
+      // labels step down past any label they would cover.
+      for (let k = 0; k < 6 && covers(x, y, w); k++) {
+        if (handle) x += w + 6;
+        else y += CROWD_Y;
+      }
       placed.push({ x, y, w });
       // Keep the text inside the view (labels sit right of their anchor, by up to 14 px).
       const cx = W > 0 ? Math.max(0, Math.min(x, W - w - 14)) : x;
