@@ -1,0 +1,190 @@
+// The preview's pure parts: the camera's pixel → ray, the CPU renderer against the library
+// called ray by ray, the shadow rule, and the precision pair's counting.
+import { describe, expect, it } from 'vitest';
+import {
+  intersectRayPlane,
+  intersectRaySphere,
+  intersectRayTransformedSphere,
+  mat4Compose,
+} from 'rayhit';
+import { DEFAULT_SCENE } from '../../state/scene';
+import {
+  DEFAULT_CAMERA,
+  pixelAt,
+  pixelBasis,
+  rayThroughPixel,
+  sphereFramingCamera,
+} from './camera';
+import { renderBand } from './cpu';
+import { DEFAULT_OPTIONS, frameFor } from './frame';
+import { countWrong, emulatedImage, pairScene, referenceImage, shaderRays } from './precision';
+import { PRIM_NONE, PRIM_PLANE, PRIM_SPHERE, spawnTMin, ulp32 } from './shading';
+
+describe('camera: pixel → ray', () => {
+  it('the centre of the image looks at the target, corners span the field of view', () => {
+    const b = pixelBasis(DEFAULT_CAMERA, 64, 40);
+    const centre = rayThroughPixel(b, 31.5, 19.5); // col + ½ = 32, row + ½ = 20: the exact centre
+    const f = {
+      x: DEFAULT_CAMERA.target.x - DEFAULT_CAMERA.eye.x,
+      y: DEFAULT_CAMERA.target.y - DEFAULT_CAMERA.eye.y,
+      z: DEFAULT_CAMERA.target.z - DEFAULT_CAMERA.eye.z,
+    };
+    const fl = Math.hypot(f.x, f.y, f.z);
+    const d = centre.direction;
+    expect(Math.hypot(d.x, d.y, d.z)).toBeCloseTo(1, 12); // forward component 1, no sideways part
+    expect(d.x).toBeCloseTo(f.x / fl, 12);
+    expect(d.y).toBeCloseTo(f.y / fl, 12);
+    expect(d.z).toBeCloseTo(f.z / fl, 12);
+    // The top edge (y = height) is half the vertical field of view above the axis.
+    const top = rayThroughPixel(b, 31.5, 39.5).direction;
+    const cos = (top.x * d.x + top.y * d.y + top.z * d.z) / Math.hypot(top.x, top.y, top.z);
+    expect(Math.acos(cos)).toBeCloseTo((DEFAULT_CAMERA.fovYDeg / 2) * (Math.PI / 180), 12);
+  });
+
+  it('maps CSS positions to pixels in GL row order, clamped', () => {
+    const b = pixelBasis(DEFAULT_CAMERA, 200, 100);
+    expect(pixelAt(b, 0, 0, 400, 200)).toEqual({ col: 0, row: 99 });
+    expect(pixelAt(b, 399.9, 199.9, 400, 200)).toEqual({ col: 199, row: 0 });
+    expect(pixelAt(b, 201, 101, 400, 200)).toEqual({ col: 100, row: 49 });
+    expect(pixelAt(b, -5, 500, 400, 200)).toEqual({ col: 0, row: 0 });
+  });
+
+  it('refuses a bad size or field of view with a RangeError naming it', () => {
+    expect(() => pixelBasis(DEFAULT_CAMERA, 0, 10)).toThrow(/width 0/);
+    expect(() => pixelBasis(DEFAULT_CAMERA, 10, 1.5)).toThrow(/height 1.5/);
+    expect(() => pixelBasis({ ...DEFAULT_CAMERA, fovYDeg: 180 }, 10, 10)).toThrow(/fovYDeg/);
+    expect(() => sphereFramingCamera(0.5)).toThrow(/distance/);
+  });
+});
+
+describe('CPU renderer', () => {
+  const W = 48;
+  const H = 30;
+
+  it('finds, for every pixel, the nearer of the library’s sphere and plane hits', () => {
+    const basis = pixelBasis(DEFAULT_CAMERA, W, H);
+    const { frame } = frameFor(DEFAULT_SCENE, basis, DEFAULT_OPTIONS);
+    const band = renderBand(frame, 0, H, 1);
+    const seen = new Set<number>();
+    for (let row = 0; row < H; row++) {
+      for (let col = 0; col < W; col++) {
+        const ray = rayThroughPixel(basis, col, row);
+        const s = intersectRaySphere(ray, DEFAULT_SCENE.sphere);
+        const p = intersectRayPlane(ray, DEFAULT_SCENE.plane);
+        const want =
+          s.hit && (!p.hit || s.t <= p.t)
+            ? { prim: PRIM_SPHERE, t: s.t }
+            : p.hit
+              ? { prim: PRIM_PLANE, t: p.t }
+              : { prim: PRIM_NONE, t: 0 };
+        const i = row * W + col;
+        expect(band.prim[i]).toBe(want.prim);
+        expect(band.t[i]).toBe(Math.fround(want.t));
+        seen.add(want.prim);
+      }
+    }
+    expect([...seen].sort()).toEqual([PRIM_NONE, PRIM_PLANE, PRIM_SPHERE]);
+  });
+
+  it('traces the ellipsoid as the library’s transformed sphere', () => {
+    const basis = pixelBasis(DEFAULT_CAMERA, W, H);
+    const { frame, error } = frameFor(DEFAULT_SCENE, basis, {
+      ...DEFAULT_OPTIONS,
+      shape: 'ellipsoid',
+      showPlane: false,
+    });
+    expect(error).toBeNull();
+    const band = renderBand(frame, 0, H, 1);
+    const tr = DEFAULT_SCENE.transform;
+    const m = mat4Compose(tr.translate, tr.rotate, tr.scale);
+    const unit = { center: { x: 0, y: 0, z: 0 }, radius: 1 };
+    let hits = 0;
+    for (let row = 0; row < H; row++) {
+      for (let col = 0; col < W; col++) {
+        const h = intersectRayTransformedSphere(rayThroughPixel(basis, col, row), unit, m);
+        const i = row * W + col;
+        expect(band.prim[i]).toBe(h.hit ? PRIM_SPHERE : PRIM_NONE);
+        if (h.hit) {
+          hits++;
+          expect(Math.abs((band.t[i] as number) - h.t)).toBeLessThanOrEqual(1e-6 * h.t);
+        }
+      }
+    }
+    expect(hits).toBeGreaterThan(0);
+  });
+
+  it('a coarse pass fills each 8×8 block with its lower-left sample', () => {
+    const basis = pixelBasis(DEFAULT_CAMERA, W, H);
+    const { frame } = frameFor(DEFAULT_SCENE, basis, DEFAULT_OPTIONS);
+    const full = renderBand(frame, 0, H, 1);
+    const coarse = renderBand(frame, 0, H, 8);
+    for (let row = 0; row < H; row++) {
+      for (let col = 0; col < W; col++) {
+        const src = (row - (row % 8)) * W + (col - (col % 8));
+        expect(coarse.prim[row * W + col]).toBe(full.prim[src]);
+      }
+    }
+  });
+
+  it('a singular matrix falls back to the sphere and says why', () => {
+    const basis = pixelBasis(DEFAULT_CAMERA, 4, 4);
+    const scene = {
+      ...DEFAULT_SCENE,
+      transform: { ...DEFAULT_SCENE.transform, scale: { x: 0, y: 1, z: 1 } },
+    };
+    const { frame, error } = frameFor(scene, basis, { ...DEFAULT_OPTIONS, shape: 'ellipsoid' });
+    expect(frame.shape).toBe(0);
+    expect(error).toMatch(/singular/);
+  });
+
+  it('refuses rows outside the image or a bad step', () => {
+    const { frame } = frameFor(DEFAULT_SCENE, pixelBasis(DEFAULT_CAMERA, 4, 4), DEFAULT_OPTIONS);
+    expect(() => renderBand(frame, 0, 5, 1)).toThrow(/rows \[0, 5\)/);
+    expect(() => renderBand(frame, 0, 4, 0)).toThrow(/step 0/);
+  });
+});
+
+describe('shadow rays start at the library’s secondary-ray tMin', () => {
+  it('64 float32 ulps of the rounded sizes, over n·l', () => {
+    expect(ulp32(1)).toBe(2 ** -23);
+    expect(ulp32(1.999)).toBe(2 ** -23);
+    expect(ulp32(2)).toBe(2 ** -22);
+    expect(ulp32(1000)).toBe(2 ** (9 - 23));
+    expect(spawnTMin(10, 0.5)).toBe((64 * 2 ** (3 - 23)) / 0.5);
+  });
+});
+
+describe('precision pair', () => {
+  it('at 4096 radii: the library’s float32 textbook formula is mostly wrong, RTG not at all', () => {
+    const scene = pairScene(4096);
+    const rays = shaderRays(scene.basis);
+    const ref = referenceImage(scene, rays);
+    const tb = countWrong(emulatedImage(scene, rays, 'textbook'), ref);
+    const rtg = countWrong(emulatedImage(scene, rays, 'rtg'), ref);
+    console.log(
+      `precision pair (library float32), 4096 radii: textbook ${tb.wrong}/${tb.total}, RTG ${rtg.wrong}/${rtg.total} wrong`,
+    );
+    expect(ref.hit.reduce((a, b) => a + b, 0)).toBe(tb.sphere);
+    expect(tb.sphere).toBeGreaterThan(0.3 * tb.total);
+    expect(tb.wrong / tb.total).toBeGreaterThanOrEqual(0.5);
+    expect(rtg.wrong / rtg.total).toBeLessThanOrEqual(0.001);
+  });
+
+  it('close up both formulas agree with float64', () => {
+    const scene = pairScene(10);
+    const rays = shaderRays(scene.basis);
+    const ref = referenceImage(scene, rays);
+    expect(countWrong(emulatedImage(scene, rays, 'textbook'), ref).wrong).toBe(0);
+    expect(countWrong(emulatedImage(scene, rays, 'rtg'), ref).wrong).toBe(0);
+  });
+
+  it('the shader’s rays are the camera’s, rounded to float32 the way the shader forms them', () => {
+    const scene = pairScene(4096);
+    const rays = shaderRays(scene.basis);
+    const i = 57 * scene.basis.width + 123;
+    const exact = rayThroughPixel(scene.basis, 123, 57).direction;
+    expect(Math.abs((rays.dx[i] as number) - exact.x)).toBeLessThanOrEqual(4 * 2 ** -24);
+    expect(Math.abs((rays.dz[i] as number) - exact.z)).toBeLessThanOrEqual(4 * 2 ** -24);
+    expect(Math.fround(rays.dy[i] as number)).toBe(rays.dy[i]);
+  });
+});
