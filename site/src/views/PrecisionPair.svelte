@@ -309,6 +309,9 @@
 </div>
 
 <style>
+  .pair {
+    max-width: 48rem;
+  }
   .controls {
     display: flex;
     flex-wrap: wrap;
