@@ -107,7 +107,8 @@ for (const [query, name] of shots)
   }
 
 // Every preset in every view kind: no console error, no NaN in a label or an SVG attribute.
-{
+// (Slow on SwiftShader; skip with QUICK=1.)
+if (!process.env.QUICK) {
   const { context, page } = await open('', { width: 1000, height: 800 }, { wait: 300 });
   const ids = await page.locator('select').first().locator('option').allTextContents();
   await context.close();
@@ -180,6 +181,64 @@ for (const [query, name] of shots)
   if (!(Math.abs(x1 - x0 - 0.11) < 1e-9)) problems.push(`keyboard: expected +0.11, got ${x1 - x0}`);
   const said = await page.locator('.sr-only[aria-live]').textContent();
   console.log(`announced: ${said}`);
+  await context.close();
+}
+
+/** Canvas-relative position of a handle, from its label's data attributes, in page pixels. */
+async function handleAt(page, id) {
+  const box = await page.locator('canvas.canvas').boundingBox();
+  const d = await page
+    .locator(`[data-handle="${id}"]`)
+    .evaluate((el) => ({ x: Number(el.dataset.x), y: Number(el.dataset.y) }));
+  return { x: box.x + d.x, y: box.y + d.y };
+}
+
+// Mouse drags of the radius handle (sphere) and of the probe along the ray (ray view).
+for (const [query, id, read] of [
+  ['preset=sphere-two-roots&view=sphere', 'r', (v) => v.scene.sphere.radius],
+  ['view=ray', 'probe', (v) => v.scene.tProbe],
+]) {
+  const { context, page } = await open(query, { width: 1200, height: 900 });
+  const before = read(await page.evaluate(() => window.__views));
+  const p = await handleAt(page, id);
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 6; i++) await page.mouse.move(p.x + i * 10, p.y + i * 4);
+  await page.mouse.up();
+  await page.waitForTimeout(150);
+  const after = read(await page.evaluate(() => window.__views));
+  console.log(`drag ${id}: ${before} → ${after}`);
+  if (after === before) problems.push(`drag ${id}: value unchanged (${before})`);
+  await context.close();
+}
+
+// A touch drag (real touch events through the DevTools protocol) moves the centre C.
+{
+  const context = await browser.newContext({
+    viewport: { width: 390, height: 844 },
+    deviceScaleFactor: 2,
+    hasTouch: true,
+    isMobile: true,
+  });
+  const page = await context.newPage();
+  page.on('console', (m) => m.type() === 'error' && problems.push(`touch: ${m.text()}`));
+  await page.goto(`${base}?preset=sphere-two-roots&view=sphere`);
+  await page.waitForTimeout(800);
+  const before = await page.evaluate(() => window.__views.scene.sphere.center);
+  const p = await handleAt(page, 'C');
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, x, y) =>
+    cdp.send('Input.dispatchTouchEvent', {
+      type,
+      touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }],
+    });
+  await touch('touchStart', p.x, p.y);
+  for (let i = 1; i <= 6; i++) await touch('touchMove', p.x - i * 8, p.y + i * 5);
+  await touch('touchEnd', 0, 0);
+  await page.waitForTimeout(150);
+  const after = await page.evaluate(() => window.__views.scene.sphere.center);
+  console.log(`touch drag C: ${JSON.stringify(before)} → ${JSON.stringify(after)}`);
+  if (JSON.stringify(after) === JSON.stringify(before)) problems.push('touch drag: C unchanged');
   await context.close();
 }
 
