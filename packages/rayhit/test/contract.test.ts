@@ -76,7 +76,7 @@ describe('ray–plane', () => {
   });
 
   it('is parallel when near-parallel makes t overflow', () => {
-    const r = intersectRayPlane(R(v(0, 1e300, 0), v(1, -1e-300, 0)), ground);
+    const r = intersectRayPlane(R(v(0, 1e150, 0), v(1, -1e-160, 0)), ground);
     expect(r).toEqual({ hit: false, reason: 'parallel' });
   });
 

@@ -2,4 +2,7 @@
 
 export const HI2 = 2 ** 60;
 export const LO2 = 2 ** -60;
+export const PLANE_HI2 = 2 ** 120;
+export const PLANE_LO2 = 2 ** -120;
+export const MIN_NORMAL = 2 ** -126;
 export const POW2_LIMIT = 120;

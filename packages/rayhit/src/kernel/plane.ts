@@ -4,7 +4,7 @@
 // D·n = 0 is tested exactly: an epsilon would depend on the scene's scale. A t that is not
 // finite (so nearly parallel that the division overflows) is a miss, never a hit at infinity.
 
-import { HI2, LO2, POW2_LIMIT } from './limits.f64.js';
+import { MIN_NORMAL, PLANE_HI2, PLANE_LO2, POW2_LIMIT } from './limits.f64.js';
 import type { PlaneSolution } from './solution.js';
 
 const HIT = 0;
@@ -39,7 +39,14 @@ export function solvePlane(
   const wz = pz - oz;
   const ww = wx * wx + wy * wy + wz * wz;
   // The common case in one test; NaN, ±Infinity, zero vectors and extreme magnitudes fail it.
-  if (nn <= HI2 && nn >= LO2 && dd <= HI2 && dd >= LO2 && ww <= HI2 && tMin <= tMax) {
+  if (
+    nn <= PLANE_HI2 &&
+    nn >= PLANE_LO2 &&
+    dd <= PLANE_HI2 &&
+    dd >= PLANE_LO2 &&
+    ww <= PLANE_HI2 &&
+    tMin <= tMax
+  ) {
     planeT(wx, wy, wz, dx, dy, dz, nx, ny, nz, nn, tMin, tMax, 1, out);
   } else {
     solvePlaneCareful(ox, oy, oz, dx, dy, dz, px, py, pz, nx, ny, nz, tMin, tMax, out);
@@ -99,22 +106,51 @@ function solvePlaneCareful(
   const mx = nx * sN;
   const my = ny * sN;
   const mz = nz * sN;
-  planeT(
-    wx * sW,
-    wy * sW,
-    wz * sW,
-    dx * sW,
-    dy * sW,
-    dz * sW,
-    mx,
-    my,
-    mz,
-    mx * mx + my * my + mz * mz,
-    tMin,
-    tMax,
-    sN * sW,
-    out,
-  );
+  const ex = dx * sW;
+  const ey = dy * sW;
+  const ez = dz * sW;
+  const vx = wx * sW;
+  const vy = wy * sW;
+  const vz = wz * sW;
+  // Only inputs beyond about 1e±150 get here. If a scaled component, or a product of two
+  // non-zero components, falls below the normal range, digits that decide the answer (a zero
+  // test, a sign) may be gone: say invalid-input rather than risk a wrong classification.
+  if (
+    tiny(mx) ||
+    tiny(my) ||
+    tiny(mz) ||
+    tiny(ex) ||
+    tiny(ey) ||
+    tiny(ez) ||
+    tiny(vx) ||
+    tiny(vy) ||
+    tiny(vz) ||
+    lossy(mx, ex) ||
+    lossy(my, ey) ||
+    lossy(mz, ez) ||
+    lossy(mx, vx) ||
+    lossy(my, vy) ||
+    lossy(mz, vz) ||
+    (dx !== 0 && ex === 0) ||
+    (dy !== 0 && ey === 0) ||
+    (dz !== 0 && ez === 0)
+  ) {
+    out.code = INVALID;
+    out.t = out.nx = out.ny = out.nz = out.denom = out.numer = NaN;
+    out.sN = 1;
+    return;
+  }
+  planeT(vx, vy, vz, ex, ey, ez, mx, my, mz, mx * mx + my * my + mz * mz, tMin, tMax, sN * sW, out);
+}
+
+/** True when a and b are non-zero but a·b falls below the normal range (or to zero). */
+function lossy(a: number, b: number): boolean {
+  return a !== 0 && b !== 0 && Math.abs(a * b) < MIN_NORMAL;
+}
+
+/** True for a subnormal number: it carries fewer digits than the kernel assumes. */
+function tiny(x: number): boolean {
+  return x !== 0 && Math.abs(x) < MIN_NORMAL;
 }
 
 /** A power of two s with m·s near 1 (clamped so that s is a finite normal number). */
