@@ -9,6 +9,7 @@ const CROWD_Y = 15;
 
 export class LabelLayer {
   private spans: HTMLSpanElement[] = [];
+  private measured = new WeakMap<HTMLSpanElement, { key: string; w: number }>();
 
   constructor(private readonly root: HTMLElement) {}
 
@@ -47,7 +48,15 @@ export class LabelLayer {
     });
     const W = this.root.clientWidth;
     const H = this.root.clientHeight;
-    const widths = shown.map(({ s }) => s.offsetWidth);
+    // Measure only labels whose text or class changed (a read forces layout; orbiting doesn't).
+    const widths = shown.map(({ s }) => {
+      const key = `${s.className}|${s.textContent ?? ''}`;
+      const known = this.measured.get(s);
+      if (known && known.key === key) return known.w;
+      const w = s.offsetWidth;
+      this.measured.set(s, { key, w });
+      return w;
+    });
     const placed: Array<{ x: number; y: number; w: number }> = [];
     const covers = (x: number, y: number, w: number): boolean =>
       placed.some((q) => x < q.x + q.w + 4 && q.x < x + w + 4 && Math.abs(q.y - y) < CROWD_Y);
