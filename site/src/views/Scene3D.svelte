@@ -424,7 +424,7 @@
     white-space: nowrap;
     padding: 1px 4px;
     border-radius: 3px;
-    background: rgba(255, 255, 255, 0.88);
+    background: rgba(255, 255, 255, 0.94);
   }
   .overlay :global(.label-handle) {
     font-weight: 700;

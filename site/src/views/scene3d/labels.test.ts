@@ -1,0 +1,100 @@
+import { describe, expect, it } from 'vitest';
+import { LabelLayer } from './labels';
+import type { LabelSpec, RenderReport, ScreenPoint } from './SceneRenderer';
+
+// A minimal stand-in for the DOM the layer touches: createElement, appendChild, textContent,
+// className, hidden, dataset, style (CSSOM) and offsetWidth. No innerHTML exists on it, so a
+// test passing here also shows the layer never needs it.
+class FakeSpan {
+  textContent: string | null = '';
+  className = '';
+  hidden = false;
+  dataset: Record<string, string> = {};
+  style: { color: string; transform: string } = { color: '', transform: '' };
+  measured = 0;
+  get offsetWidth(): number {
+    this.measured++;
+    return (this.textContent ?? '').length * 7;
+  }
+  remove(): void {}
+}
+function fakeRoot(width: number, height: number) {
+  const children: FakeSpan[] = [];
+  const root = {
+    clientWidth: width,
+    clientHeight: height,
+    children,
+    ownerDocument: { createElement: () => new FakeSpan() },
+    appendChild: (s: FakeSpan) => children.push(s),
+  };
+  return root;
+}
+const at = (x: number, y: number): ScreenPoint => ({ x, y, visible: true });
+const spec = (text: string, cls: LabelSpec['cls'] = 'marker', extra = {}): LabelSpec => ({
+  text,
+  anchor: { x: 0, y: 0, z: 0 },
+  colour: '#222222',
+  cls,
+  ...extra,
+});
+const pos = (s: FakeSpan): [number, number] => {
+  const m = /translate\(([-\d.]+)px, ([-\d.]+)px\)/.exec(s.style.transform);
+  return m ? [Number(m[1]), Number(m[2])] : [NaN, NaN];
+};
+
+describe('LabelLayer', () => {
+  it('writes text as textContent and positions through the CSSOM', () => {
+    const root = fakeRoot(400, 300);
+    const layer = new LabelLayer(root as unknown as HTMLElement);
+    const r: RenderReport = { labels: [spec('<b>hit</b>')], labelPoints: [at(100, 100)] };
+    layer.place(r);
+    const s = root.children[0]!;
+    expect(s.textContent).toBe('<b>hit</b>');
+    expect(s.className).toBe('label label-marker');
+    expect(pos(s)).toEqual([100, 100]);
+  });
+
+  it('keeps labels inside the view', () => {
+    const root = fakeRoot(200, 150);
+    const layer = new LabelLayer(root as unknown as HTMLElement);
+    layer.place({ labels: [spec('exit t = 3.6')], labelPoints: [at(195, 149)] });
+    const [x, y] = pos(root.children[0]!);
+    expect(x + 12 * 7 + 14).toBeLessThanOrEqual(200);
+    expect(y).toBeLessThanOrEqual(150 - 22);
+  });
+
+  it('steps a covering label down a line, and a covering handle label to the right', () => {
+    const root = fakeRoot(600, 400);
+    const layer = new LabelLayer(root as unknown as HTMLElement);
+    layer.place({
+      labels: [
+        spec('O', 'handle', { handle: 'O' }),
+        spec('P₀', 'handle', { handle: 'P0' }),
+        spec('entry'),
+        spec('exit'),
+      ],
+      labelPoints: [at(100, 100), at(100, 100), at(300, 200), at(310, 202)],
+    });
+    const [o, p, entry, exit] = root.children as [FakeSpan, FakeSpan, FakeSpan, FakeSpan];
+    expect(pos(p)[0]).toBeGreaterThan(pos(o)[0]);
+    expect(pos(p)[1]).toBe(pos(o)[1]);
+    expect(pos(exit)[1]).toBeGreaterThanOrEqual(pos(entry)[1] + 15);
+    // Handles report where they are (not where their label was nudged to).
+    expect(p.dataset.handle).toBe('P0');
+    expect(p.dataset.x).toBe('100.0');
+  });
+
+  it('hides labels behind the camera and measures a label again only when its text changes', () => {
+    const root = fakeRoot(600, 400);
+    const layer = new LabelLayer(root as unknown as HTMLElement);
+    const labels = [spec('a'), spec('b')];
+    layer.place({ labels, labelPoints: [at(10, 50), { x: 0, y: 0, visible: false }] });
+    const [a, b] = root.children as [FakeSpan, FakeSpan];
+    expect(b.hidden).toBe(true);
+    layer.place({ labels, labelPoints: [at(20, 60), at(5, 5)] });
+    expect(a.measured).toBe(1);
+    layer.place({ labels: [spec('changed'), spec('b')], labelPoints: [at(20, 60), at(5, 5)] });
+    expect(a.measured).toBe(2);
+    expect(b.hidden).toBe(false);
+  });
+});
