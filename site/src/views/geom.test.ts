@@ -58,6 +58,11 @@ describe('onDragPlane', () => {
     expect(onDragPlane(v3(0, 0, 10), v3(1, 0, 0), v3(0, 0, 0), v3(0, 0, 1))).toBeNull();
     expect(onDragPlane(v3(0, 0, 10), v3(0, 0, 1), v3(0, 0, 0), v3(0, 0, 1))).toBeNull();
   });
+  it('refuses a grazing pointer ray whose meeting point overflows (found by seed 1845243270)', () => {
+    const eye = v3(0, -4.914254369788404e-18, 0);
+    const dir = v3(0, 5e-323, 29.821484375433737);
+    expect(onDragPlane(eye, dir, v3(0, 0, 0), v3(0, 6.0605679868171904, -1e-323))).toBeNull();
+  });
   it(`returns a point on both the pointer ray and the plane (seed ${seed})`, () => {
     fc.assert(
       fc.property(vec, nonZero, vec, nonZero, (eye, dir, p, n) => {

@@ -200,7 +200,8 @@ export function onDragPlane(eye: V3, dir: V3, p: V3, n: V3): V3 | null {
   if (denom === 0 || !Number.isFinite(denom)) return null;
   const s = dot(sub(p, eye), n) / denom;
   if (!(s > 0) || !Number.isFinite(s)) return null;
-  return add(eye, scale(dir, s));
+  const x = add(eye, scale(dir, s));
+  return isFiniteV(x) ? x : null; // a grazing pointer ray can overshoot to infinity
 }
 
 /**
