@@ -16,7 +16,13 @@
 // Scale: where a magnitude is outside [2^-30, 2^30], a kernel first scales its vectors by
 // exact powers of two (built from exponent bits, since GLSL ES 3.00 has no ldexp and exp2 is
 // not required to be exact), so squares and dot products neither overflow nor underflow for
-// any finite float32 input. The scaling is exact, so it changes no bit where it is skipped.
+// any finite float32 input. The scaling is exact, so it changes no bit where it is skipped —
+// the same rule as the library's float32 kernels.
+//
+// Shape: each kernel computes every quantity and decides the reason once, at the end, with
+// selects instead of early returns. GPUs (and SwiftShader, the CPU rasteriser the tests use)
+// run both sides of a branch that differs between neighbouring pixels, and merging a struct at
+// every early return costs more than the arithmetic; a straight line is several times faster.
 
 // Reason codes, in the order of vectors/README.md (0 is a hit).
 const int RAYHIT_HIT = 0;
@@ -41,8 +47,11 @@ RayHit rayhitMiss(int reason) {
   return RayHit(false, 0.0, vec3(0.0), false, reason);
 }
 
-RayHit rayhitHit(float t, vec3 normal, vec3 d) {
-  return RayHit(true, t, normal, dot(d, normal) < 0.0, RAYHIT_HIT);
+// The result for a reason: a hit with t and the unit normal, or a miss (fields zeroed).
+RayHit rayhitResult(int reason, float t, vec3 normal, vec3 d) {
+  bool hit = reason == RAYHIT_HIT;
+  vec3 n = hit ? normal : vec3(0.0);
+  return RayHit(hit, hit ? t : 0.0, n, hit && dot(d, n) < 0.0, reason);
 }
 
 // True unless x is NaN or ±Infinity (exponent bits all ones).
@@ -55,7 +64,7 @@ bool rayhitIsNaN(float x) {
 }
 
 bool rayhitIsFinite3(vec3 v) {
-  return rayhitIsFinite(v.x) && rayhitIsFinite(v.y) && rayhitIsFinite(v.z);
+  return all(notEqual(floatBitsToUint(v) & 0x7f800000u, uvec3(0x7f800000u)));
 }
 
 // A closed range is valid unless an end is NaN or tMin > tMax (infinite ends are allowed).
@@ -63,38 +72,30 @@ bool rayhitRangeValid(float tMin, float tMax) {
   return !rayhitIsNaN(tMin) && !rayhitIsNaN(tMax) && tMin <= tMax;
 }
 
-// Unbiased binary exponent of a finite x > 0 (subnormals report -127).
-int rayhitExponent(float x) {
-  return int((floatBitsToUint(x) >> 23) & 0xffu) - 127;
-}
-
-// 2^k exactly for -252 <= k <= 254 (every exponent difference the kernels form): two factors,
-// each a normal float built from its bits.
-float rayhitPow2(int k) {
-  int k1 = clamp(k / 2, -126, 127);
-  int k2 = clamp(k - k1, -126, 127);
-  return uintBitsToFloat(uint(k1 + 127) << 23) * uintBitsToFloat(uint(k2 + 127) << 23);
-}
-
-// Whether a magnitude m > 0 is outside [2^-30, 2^30], where products of up to four such
-// numbers could leave the float range; inside it the kernels skip the (exact) scaling, which
-// would not change a bit of the result.
-bool rayhitNeedsScale(float m) {
-  return m > 1073741824.0 || m < 9.313225746154785e-10;
-}
-
 float rayhitMaxAbs(vec3 v) {
   vec3 a = abs(v);
   return max(a.x, max(a.y, a.z));
 }
 
-// The smallest root of t0 <= t1 in [tMin, tMax], or why there is none.
-// Returns the chosen t in .x and the reason in .y (as a float, exact for 0..6).
-vec2 rayhitChooseRoot(float t0, float t1, float tMin, float tMax) {
-  if (t0 >= tMin && t0 <= tMax) return vec2(t0, float(RAYHIT_HIT));
-  if (t1 >= tMin && t1 <= tMax) return vec2(t1, float(RAYHIT_HIT));
-  if (t1 < tMin) return vec2(0.0, float(RAYHIT_BEHIND));
-  return vec2(0.0, float(RAYHIT_BEYOND));
+// Whether a magnitude m ≥ 0 is outside [2^-30, 2^30], where products of up to four such
+// numbers could leave the float range.
+bool rayhitNeedsScale(float m) {
+  return m > 1073741824.0 || m < 9.313225746154785e-10;
+}
+
+// m's binary exponent field, clamped to [1, 253] so that 2^e and 2^-e are both normal floats.
+uint rayhitExponentBits(float m) {
+  return clamp(floatBitsToUint(m) & 0x7f800000u, 0x00800000u, 0x7e800000u);
+}
+
+// The exact power of two s that brings m near 1 when m needs scaling (m·s in [2^-2, 2) up to
+// the clamp), else 1; and its inverse, so that s · inverse = 1 exactly.
+float rayhitScaleFor(float m) {
+  return rayhitNeedsScale(m) ? uintBitsToFloat(0x7f000000u - rayhitExponentBits(m)) : 1.0;
+}
+
+float rayhitUnscaleFor(float m) {
+  return rayhitNeedsScale(m) ? uintBitsToFloat(rayhitExponentBits(m)) : 1.0;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -102,39 +103,28 @@ vec2 rayhitChooseRoot(float t0, float t1, float tMin, float tMax) {
 // scale dependent): D·n == 0 exactly is parallel or in-plane, and a non-finite t is parallel.
 
 RayHit rayhitIntersectPlane(vec3 o, vec3 d, vec3 p0, vec3 n, float tMin, float tMax) {
-  if (!rayhitIsFinite3(o) || !rayhitIsFinite3(d) || !rayhitIsFinite3(p0) ||
-      !rayhitIsFinite3(n) || !rayhitRangeValid(tMin, tMax)) {
-    return rayhitMiss(RAYHIT_INVALID_INPUT);
-  }
+  vec3 w = p0 - o;
   float dMax = rayhitMaxAbs(d);
   float nMax = rayhitMaxAbs(n);
-  if (dMax == 0.0 || nMax == 0.0) return rayhitMiss(RAYHIT_INVALID_INPUT);
-  vec3 w = p0 - o;
-  if (!rayhitIsFinite3(w)) return rayhitMiss(RAYHIT_INVALID_INPUT);
-  // Exact power-of-two scales bring d, n and w to magnitude ~1 before the dot products when
-  // any of them is outside [2^-30, 2^30] (w = 0, the origin at P0, needs none: numer = 0).
   float wMax = rayhitMaxAbs(w);
-  int ed = 0;
-  int ew = 0;
-  vec3 ds = d;
-  vec3 ns = n;
-  vec3 ws = w;
-  if (rayhitNeedsScale(dMax) || rayhitNeedsScale(nMax) || (wMax != 0.0 && rayhitNeedsScale(wMax))) {
-    ed = rayhitExponent(dMax);
-    ew = wMax == 0.0 ? 0 : rayhitExponent(wMax);
-    ds = d * rayhitPow2(-ed);
-    ns = n * rayhitPow2(-rayhitExponent(nMax));
-    ws = w * rayhitPow2(-ew);
-  }
-  float denom = dot(ns, ds);
-  float numer = dot(ns, ws);
-  if (denom == 0.0) return rayhitMiss(numer == 0.0 ? RAYHIT_IN_PLANE : RAYHIT_PARALLEL);
-  // t = (numer · 2^ew) / (denom · 2^ed); the quotient of the scaled values is ~1-sized.
-  float t = ew == ed ? numer / denom : (numer / denom) * rayhitPow2(ew - ed);
-  if (!rayhitIsFinite(t)) return rayhitMiss(RAYHIT_PARALLEL);
-  if (t < tMin) return rayhitMiss(RAYHIT_BEHIND);
-  if (t > tMax) return rayhitMiss(RAYHIT_BEYOND);
-  return rayhitHit(t, normalize(ns), d);
+  bool valid = rayhitIsFinite3(o) && rayhitIsFinite3(d) && rayhitIsFinite3(p0) &&
+               rayhitIsFinite3(n) && rayhitIsFinite3(w) && rayhitRangeValid(tMin, tMax) &&
+               dMax != 0.0 && nMax != 0.0;
+  // Exact power-of-two scales bring d, n and w near 1 where needed (w = 0, the origin at P0,
+  // stays 0, so numer = 0 and t = 0).
+  float sD = rayhitScaleFor(dMax);
+  vec3 ns = n * rayhitScaleFor(nMax);
+  float denom = dot(ns, d * sD);
+  float numer = dot(ns, w * rayhitScaleFor(wMax));
+  // t = (numer / denom) · 2^ew · 2^-ed, as (numer / denom) · unscale(w) · scale(d).
+  float t = (numer / denom) * rayhitUnscaleFor(wMax) * sD;
+  int reason = !valid ? RAYHIT_INVALID_INPUT
+             : denom == 0.0 ? (numer == 0.0 ? RAYHIT_IN_PLANE : RAYHIT_PARALLEL)
+             : !rayhitIsFinite(t) ? RAYHIT_PARALLEL
+             : t < tMin ? RAYHIT_BEHIND
+             : t > tMax ? RAYHIT_BEYOND
+             : RAYHIT_HIT;
+  return rayhitResult(reason, t, normalize(ns), d);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -144,89 +134,64 @@ RayHit rayhitIntersectPlane(vec3 o, vec3 d, vec3 p0, vec3 n, float tMin, float t
 // distant sphere (WebGL2 has no fma, so this closest-point form is the one available).
 // Stable roots: q = −(b' + sign(b')·√Δ'), t0 = q/a, t1 = c/q, then ordered.
 
-// Scaled inputs shared by both sphere variants: L, D and r with magnitude ~1 and the factor
-// that takes a scaled t back to t (t = ts · back). ok = false for invalid input.
-struct RayhitSphereScaled {
-  bool ok;
-  vec3 l;
-  vec3 d;
-  float r;
-  float back;
+// Both sphere variants share the checks, the scaling and the choice of root.
+struct RayhitSphereInput {
+  bool valid;
+  vec3 l; // L = O − C, scaled
+  vec3 d; // D, scaled
+  float r; // radius, scaled like L
+  float back; // t = ts · back for a root ts of the scaled problem (a power of two)
 };
 
-RayhitSphereScaled rayhitScaleSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
-  RayhitSphereScaled s = RayhitSphereScaled(false, vec3(0.0), vec3(0.0), 0.0, 1.0);
-  if (!rayhitIsFinite3(o) || !rayhitIsFinite3(d) || !rayhitIsFinite3(c) ||
-      !rayhitIsFinite(r) || !(r > 0.0) || !rayhitRangeValid(tMin, tMax)) {
-    return s;
-  }
-  float dMax = rayhitMaxAbs(d);
-  if (dMax == 0.0) return s;
+RayhitSphereInput rayhitSphereInput(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
   vec3 l = o - c;
-  if (!rayhitIsFinite3(l)) return s;
-  s.ok = true;
-  s.l = l;
-  s.r = r;
-  s.d = d;
+  float dMax = rayhitMaxAbs(d);
   float mL = max(rayhitMaxAbs(l), r);
-  if (rayhitNeedsScale(mL) || rayhitNeedsScale(dMax)) {
-    // One scale for L and r (they share units), another for D; t = ts · 2^(eL − eD).
-    int eL = rayhitExponent(mL);
-    int eD = rayhitExponent(dMax);
-    s.l = l * rayhitPow2(-eL);
-    s.r = r * rayhitPow2(-eL);
-    s.d = d * rayhitPow2(-eD);
-    s.back = rayhitPow2(eL - eD);
-  }
-  return s;
+  bool valid = rayhitIsFinite3(o) && rayhitIsFinite3(d) && rayhitIsFinite3(c) &&
+               rayhitIsFinite(r) && r > 0.0 && rayhitIsFinite3(l) &&
+               rayhitRangeValid(tMin, tMax) && dMax != 0.0;
+  // One scale for L and r (they share units), another for D: t = ts · 2^eL · 2^-eD.
+  float sL = rayhitScaleFor(mL);
+  float sD = rayhitScaleFor(dMax);
+  return RayhitSphereInput(valid, l * sL, d * sD, r * sL, rayhitUnscaleFor(mL) * sD);
 }
 
-// Hit at scaled root ts: t = ts·back, outward normal (L + tD)/r computed in scaled units.
-RayHit rayhitSphereResult(RayhitSphereScaled s, vec2 pick, vec3 d) {
-  if (pick.y != 0.0) return rayhitMiss(int(pick.y));
-  float ts = pick.x / s.back;
-  return rayhitHit(pick.x, normalize(s.l + ts * s.d), d);
-}
-
-// The roots in t units (t = ts · back, exact unless it leaves the float range, where a root
-// becomes ±Infinity: it still orders and compares correctly, and is never returned as a hit).
-vec2 rayhitBackRoots(float ts0, float ts1, float back) {
-  return vec2(ts0 * back, ts1 * back);
-}
-
-// A root that overflowed while unscaling is no representable hit: past the range or before it.
-int rayhitOverflowReason(float t) {
-  return t > 0.0 ? RAYHIT_BEYOND : RAYHIT_BEHIND;
+// The smallest root of the ordered scaled roots in [tMin, tMax], or why there is none; the
+// hit's outward normal is (L + tD)/r, computed in scaled units (never from P − C, which
+// cancels). A root that leaves the float range when unscaled is no representable hit.
+RayHit rayhitSphereChoose(RayhitSphereInput s, bool realRoots, float ts0, float ts1, vec3 d,
+                          float tMin, float tMax) {
+  // ts == 0 stays 0 even if back overflowed (0 · ∞ would be NaN).
+  float t0 = ts0 == 0.0 ? 0.0 : ts0 * s.back;
+  float t1 = ts1 == 0.0 ? 0.0 : ts1 * s.back;
+  bool in0 = t0 >= tMin && t0 <= tMax;
+  bool in1 = t1 >= tMin && t1 <= tMax;
+  float t = in0 ? t0 : t1;
+  float ts = in0 ? ts0 : ts1;
+  int reason = !s.valid ? RAYHIT_INVALID_INPUT
+             : !realRoots ? RAYHIT_NO_REAL_ROOTS
+             : (in0 || in1) ? (rayhitIsFinite(t) ? RAYHIT_HIT : t > 0.0 ? RAYHIT_BEYOND : RAYHIT_BEHIND)
+             : t1 < tMin ? RAYHIT_BEHIND
+             : RAYHIT_BEYOND;
+  return rayhitResult(reason, t, normalize(s.l + ts * s.d), d);
 }
 
 RayHit rayhitIntersectSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
-  RayhitSphereScaled s = rayhitScaleSphere(o, d, c, r, tMin, tMax);
-  if (!s.ok) return rayhitMiss(RAYHIT_INVALID_INPUT);
+  RayhitSphereInput s = rayhitSphereInput(o, d, c, r, tMin, tMax);
   float a = dot(s.d, s.d);
   float halfB = dot(s.d, s.l);
   float cc = dot(s.l, s.l) - s.r * s.r;
   vec3 closest = s.l - (halfB / a) * s.d; // from C to the ray's closest point
   float disc = a * (s.r * s.r - dot(closest, closest));
-  if (disc < 0.0) return rayhitMiss(RAYHIT_NO_REAL_ROOTS);
-  float sqrtDisc = sqrt(disc);
+  float sqrtDisc = sqrt(max(disc, 0.0));
   // sign(0) is 0 in GLSL; the formula wants +1 there.
   float q = -(halfB + (halfB >= 0.0 ? sqrtDisc : -sqrtDisc));
-  float ts0;
-  float ts1;
-  if (q == 0.0) {
-    // b' = 0 and Δ' = 0: a double root at t = 0 (c/q would be 0/0).
-    ts0 = 0.0;
-    ts1 = 0.0;
-  } else {
-    float ra = q / a;
-    float rc = cc / q;
-    ts0 = min(ra, rc);
-    ts1 = max(ra, rc);
-  }
-  vec2 roots = rayhitBackRoots(ts0, ts1, s.back);
-  vec2 pick = rayhitChooseRoot(roots.x, roots.y, tMin, tMax);
-  if (pick.y == 0.0 && !rayhitIsFinite(pick.x)) return rayhitMiss(rayhitOverflowReason(pick.x));
-  return rayhitSphereResult(s, pick, d);
+  float ra = q / a;
+  float rc = cc / q;
+  // q = 0 means b' = 0 and Δ' = 0: a double root at t = 0 (c/q would be 0/0).
+  float ts0 = q == 0.0 ? 0.0 : min(ra, rc);
+  float ts1 = q == 0.0 ? 0.0 : max(ra, rc);
+  return rayhitSphereChoose(s, disc >= 0.0, ts0, ts1, d, tMin, tMax);
 }
 
 // The textbook variant, kept for the precision comparison only: b = 2 D·L, Δ = b² − 4ac and
@@ -234,18 +199,15 @@ RayHit rayhitIntersectSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float 
 // Δ is rounding noise, so hits become misses and misses hits. Same range rule and scaling as
 // above, so the only difference is the formula.
 RayHit rayhitIntersectSphereTextbook(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
-  RayhitSphereScaled s = rayhitScaleSphere(o, d, c, r, tMin, tMax);
-  if (!s.ok) return rayhitMiss(RAYHIT_INVALID_INPUT);
+  RayhitSphereInput s = rayhitSphereInput(o, d, c, r, tMin, tMax);
   float a = dot(s.d, s.d);
   float b = 2.0 * dot(s.d, s.l);
   float cc = dot(s.l, s.l) - s.r * s.r;
   float disc = b * b - 4.0 * a * cc;
-  if (disc < 0.0) return rayhitMiss(RAYHIT_NO_REAL_ROOTS);
-  float sqrtDisc = sqrt(disc);
-  vec2 roots = rayhitBackRoots((-b - sqrtDisc) / (2.0 * a), (-b + sqrtDisc) / (2.0 * a), s.back);
-  vec2 pick = rayhitChooseRoot(roots.x, roots.y, tMin, tMax);
-  if (pick.y == 0.0 && !rayhitIsFinite(pick.x)) return rayhitMiss(rayhitOverflowReason(pick.x));
-  return rayhitSphereResult(s, pick, d);
+  float sqrtDisc = sqrt(max(disc, 0.0));
+  float ts0 = (-b - sqrtDisc) / (2.0 * a);
+  float ts1 = (-b + sqrtDisc) / (2.0 * a);
+  return rayhitSphereChoose(s, disc >= 0.0, ts0, ts1, d, tMin, tMax);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -258,7 +220,6 @@ RayHit rayhitIntersectTransformedSphere(vec3 o, vec3 d, mat4 worldToObject, floa
   vec3 oObj = (worldToObject * vec4(o, 1.0)).xyz;
   vec3 dObj = (worldToObject * vec4(d, 0.0)).xyz;
   RayHit h = rayhitIntersectSphere(oObj, dObj, vec3(0.0), 1.0, tMin, tMax);
-  if (!h.hit) return h;
   vec3 nWorld = normalize(transpose(mat3(worldToObject)) * h.normal);
-  return rayhitHit(h.t, nWorld, d);
+  return rayhitResult(h.reason, h.t, nWorld, d);
 }

@@ -51,15 +51,28 @@ RayHit tracePlane(vec3 o, vec3 d, float tMin, float tMax) {
 }
 
 // The nearest primitive along the ray; on a tie the sphere wins (the CPU path does the same).
-int traceScene(vec3 o, vec3 d, float tMin, float tMax, out RayHit nearest) {
+// Selects, not branches: see the note on shape in rayhit.glsl.
+struct Nearest {
+  int prim;
+  float t;
+  vec3 normal;
+  bool frontFace;
+};
+
+Nearest traceScene(vec3 o, vec3 d, float tMin, float tMax) {
   RayHit s = traceSphere(o, d, tMin, tMax);
   RayHit p = tracePlane(o, d, tMin, tMax);
-  if (s.hit && (!p.hit || s.t <= p.t)) {
-    nearest = s;
-    return PRIM_SPHERE;
-  }
-  nearest = p;
-  return p.hit ? PRIM_PLANE : PRIM_NONE;
+  bool useSphere = s.hit && (!p.hit || s.t <= p.t);
+  int prim = useSphere ? PRIM_SPHERE : p.hit ? PRIM_PLANE : PRIM_NONE;
+  return Nearest(prim, useSphere ? s.t : p.t, useSphere ? s.normal : p.normal,
+                 useSphere ? s.frontFace : p.frontFace);
+}
+
+// Whether anything lies on the ray within [tMin, tMax]: all a shadow ray needs to know.
+bool occluded(vec3 o, vec3 d, float tMin, float tMax) {
+  bool bySphere = traceSphere(o, d, tMin, tMax).hit;
+  bool byPlane = tracePlane(o, d, tMin, tMax).hit;
+  return bySphere || byPlane;
 }
 
 // shading.ts checkerFade: a pixel's footprint on the plane, foreshortened by the view angle.
@@ -87,36 +100,31 @@ struct Shaded {
 Shaded shadePixel(vec2 frag) {
   vec3 o = uEye;
   vec3 d = uBase + frag.x * uDx + frag.y * uDy;
-  RayHit h;
-  int prim = traceScene(o, d, 0.0, rayhitInfinity(), h);
-  if (prim == PRIM_NONE) return Shaded(sky(d), PRIM_NONE, 0.0, false);
+  Nearest h = traceScene(o, d, 0.0, rayhitInfinity());
+  bool found = h.prim != PRIM_NONE;
   vec3 p = o + h.t * d;
   // Shade the side the camera sees.
   vec3 n = h.frontFace ? h.normal : -h.normal;
   float nDotL = dot(n, uLight);
-  bool lit = nDotL > 0.0;
+  bool lit = found && nDotL > 0.0;
   bool shadowed = false;
 #if SHADOWS == 1
   if (lit) {
 #if NAIVE_SHADOW == 1
     float tMin = 0.0;
 #else
-    float s = length(o) + length(p) + (prim == PRIM_SPHERE ? uSphereScale : uPlaneScale);
+    float s = length(o) + length(p) + (h.prim == PRIM_SPHERE ? uSphereScale : uPlaneScale);
     float tMin = SPAWN_K * spawnUlp(s) / nDotL;
 #endif
-    RayHit blocker;
-    shadowed = traceScene(p, uLight, tMin, rayhitInfinity(), blocker) != PRIM_NONE;
+    shadowed = occluded(p, uLight, tMin, rayhitInfinity());
   }
 #endif
-  vec3 albedo = SPHERE_ALBEDO;
-  if (prim == PRIM_PLANE) {
-    vec3 cell = floor(p);
-    vec3 c = mod(cell.x + cell.y + cell.z, 2.0) == 0.0 ? PLANE_LIGHT : PLANE_DARK;
-    float fade = checkerFade(h.t * length(uDx), abs(dot(h.normal, d)) / length(d));
-    albedo = mix(c, PLANE_MEAN, fade);
-  }
+  vec3 cell = floor(p);
+  vec3 check = mod(cell.x + cell.y + cell.z, 2.0) == 0.0 ? PLANE_LIGHT : PLANE_DARK;
+  float fade = checkerFade(h.t * length(uDx), abs(dot(h.normal, d)) / length(d));
+  vec3 albedo = h.prim == PRIM_PLANE ? mix(check, PLANE_MEAN, fade) : SPHERE_ALBEDO;
   float k = AMBIENT + (1.0 - AMBIENT) * ((lit && !shadowed) ? nDotL : 0.0);
-  return Shaded(albedo * k, prim, h.t, shadowed);
+  return Shaded(found ? albedo * k : sky(d), h.prim, found ? h.t : 0.0, shadowed);
 }
 `;
 
