@@ -173,7 +173,8 @@ export async function derivationCases(page: Page, section: SectionId): Promise<s
 /** The TeX source of every "your numbers" line of a section (from KaTeX's MathML annotation). */
 export async function derivationTex(page: Page, section: SectionId): Promise<string[]> {
   return page.$$eval(`#${section} .steps .num annotation[encoding="application/x-tex"]`, (els) =>
-    els.map((e) => e.textContent ?? ''),
+    // KaTeX prefixes display-mode sources with \displaystyle in its annotation.
+    els.map((e) => (e.textContent ?? '').replace(/^\\displaystyle /, '')),
   );
 }
 
@@ -261,4 +262,16 @@ export async function handlePoint(
   );
   if (!p) throw new Error(`no handle labelled ${label} in the 3D view of #${section}`);
   return p;
+}
+
+/** Every number field's text, keyed by section and accessible name. */
+export async function allFieldTexts(page: Page): Promise<Record<string, string>> {
+  return page.$$eval('main section[id] input[type="text"]', (els) =>
+    Object.fromEntries(
+      els.map((e) => [
+        `${e.closest('section')?.id}|${e.getAttribute('aria-label')}`,
+        (e as HTMLInputElement).value,
+      ]),
+    ),
+  );
 }
