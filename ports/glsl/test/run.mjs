@@ -23,7 +23,8 @@ import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
 const here = new URL('.', import.meta.url);
-const glslPath = fileURLToPath(new URL('../rayhit.glsl', here));
+// RAYHIT_GLSL: another kernel file, e.g. a deliberately broken copy to see these tests fail.
+const glslPath = process.env.RAYHIT_GLSL ?? fileURLToPath(new URL('../rayhit.glsl', here));
 const vectorsPath = process.argv[2] ?? fileURLToPath(new URL('../../../vectors/rayhit-vectors.json', here));
 const verbose = process.env.VERBOSE === '1';
 
@@ -158,7 +159,8 @@ function runInPage({ fragment, data, count, perRow, texelsPerCase }) {
   });
   const err = gl.getError();
   if (err !== gl.NO_ERROR) throw new Error(`WebGL error 0x${err.toString(16)}`);
-  return { out, renderer: gl.getParameter(gl.RENDERER) };
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  return { out, renderer: info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER) };
 }
 
 const f32 = new Float32Array(1);
@@ -178,8 +180,8 @@ function decode(out, i) {
   };
 }
 
-/** Why `got` does not match `exp` (null when it does). */
-function mismatch(got, exp, tol, reasons) {
+/** Why `got` does not match `exp` (null when it does); frontFace is skipped when `anyFace`. */
+function mismatch(got, exp, tol, reasons, anyFace = false) {
   const reason = reasons[got.reasonCode] ?? `code ${got.reasonCode}`;
   if (reason !== exp.reason) return `reason ${reason}, expected ${exp.reason}`;
   if (got.hit !== (exp.reason === 'hit')) return `hit flag ${got.hit} disagrees with reason ${reason}`;
@@ -189,20 +191,39 @@ function mismatch(got, exp, tol, reasons) {
   const p = vec(exp.point, 'point');
   const n = vec(exp.normal, 'normal');
   for (let k = 0; k < 3; k++) {
-    if (!(Math.abs(got.point[k] - p[k]) <= num(tol.point, 'tol.point'))) return `point[${k}] ${got.point[k]}, expected ${p[k]} ± ${tol.point}`;
-    if (!(Math.abs(got.normal[k] - n[k]) <= num(tol.normal, 'tol.normal'))) return `normal[${k}] ${got.normal[k]}, expected ${n[k]} ± ${tol.normal}`;
+    if (!(Math.abs(got.point[k] - p[k]) <= num(tol.point, 'tol.point')))
+      return `point[${k}] ${got.point[k]}, expected ${p[k]} ± ${tol.point}`;
+    if (!(Math.abs(got.normal[k] - n[k]) <= num(tol.normal, 'tol.normal')))
+      return `normal[${k}] ${got.normal[k]}, expected ${n[k]} ± ${tol.normal}`;
   }
-  if (got.frontFace !== exp.frontFace) return `frontFace ${got.frontFace}, expected ${exp.frontFace}`;
+  if (!anyFace && got.frontFace !== exp.frontFace) return `frontFace ${got.frontFace}, expected ${exp.frontFace}`;
   return null;
 }
 
+/**
+ * null when the case passes, else why not. Beside expected32, vectors/README.md allows:
+ * alternative32 for `either-acceptable-32` and `f32-unsafe` (there it is invalid-input), any
+ * valid answer for `any-acceptable-32` (parallel, behind, beyond, or a hit with a finite t),
+ * and either frontFace for `front-face-either-32`. Returns which rule passed it, too.
+ */
 function judge(c, got, reasons) {
-  const first = mismatch(got, c.expected32, c.tolerance32, reasons);
-  if (first === null) return null;
-  if ((c.flags ?? []).includes('either-acceptable-32') && c.alternative32) {
-    if (mismatch(got, c.alternative32, c.tolerance32, reasons) === null) return null;
+  const flags = c.flags ?? [];
+  const anyFace = flags.includes('front-face-either-32');
+  const first = mismatch(got, c.expected32, c.tolerance32, reasons, anyFace);
+  if (first === null) return { why: null, rule: 'expected32' };
+  if ((flags.includes('either-acceptable-32') || flags.includes('f32-unsafe')) && c.alternative32) {
+    if (mismatch(got, c.alternative32, c.tolerance32, reasons, anyFace) === null) {
+      return { why: null, rule: 'alternative32' };
+    }
   }
-  return first;
+  if (flags.includes('any-acceptable-32')) {
+    const reason = reasons[got.reasonCode];
+    const ok =
+      ['parallel', 'behind', 'beyond'].includes(reason) ||
+      (reason === 'hit' && got.hit && Number.isFinite(got.t));
+    if (ok) return { why: null, rule: 'any-acceptable-32' };
+  }
+  return { why: first, rule: null };
 }
 
 async function main() {
@@ -241,13 +262,13 @@ async function main() {
 
   let passed = 0;
   let failed = 0;
-  let acceptableAlt = 0;
+  const byRule = { expected32: 0, alternative32: 0, 'any-acceptable-32': 0 };
   let textbookFailed = 0;
   let textbookFarFailed = 0;
   let farCases = 0;
   jobs.forEach((j, i) => {
     const got = decode(result.out, i);
-    const why = judge(j.c, got, reasons);
+    const { why, rule } = judge(j.c, got, reasons);
     if (j.textbook) {
       const far = (j.c.flags ?? []).includes('far');
       if (far) farCases++;
@@ -260,7 +281,7 @@ async function main() {
     }
     if (why === null) {
       passed++;
-      if (mismatch(got, j.c.expected32, j.c.tolerance32, reasons) !== null) acceptableAlt++;
+      byRule[rule]++;
     } else {
       failed++;
       console.log(`FAIL ${j.c.id}: ${why}`);
@@ -268,7 +289,10 @@ async function main() {
   });
   const sphereCases = cases.filter((c) => c.primitive === 'sphere').length;
   console.log(`renderer: ${result.renderer} · vectors: ${vectorsPath}`);
-  console.log(`GLSL rtg/plane kernels: ${cases.length} cases run (${acceptableAlt} matched their either-acceptable-32 alternative)`);
+  console.log(
+    `GLSL rtg/plane kernels: ${cases.length} cases run; passed by expected32 ${byRule.expected32}, ` +
+      `by alternative32 ${byRule.alternative32}, by any-acceptable-32 ${byRule['any-acceptable-32']}`,
+  );
   console.log(`GLSL textbook variant (informative): ${textbookFailed} of ${sphereCases} sphere cases wrong, ${textbookFarFailed} of ${farCases} far-sphere cases`);
   if (farCases > 0 && textbookFarFailed === 0) {
     console.log('FAIL harness: the textbook variant passed every far-sphere case, so these tests cannot tell a wrong kernel');

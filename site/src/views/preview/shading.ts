@@ -87,12 +87,6 @@ export function sky(dx: number, dy: number, dz: number): RGB {
   ];
 }
 
-/** Lambert with ambient: albedo · (ambient + (1 − ambient) · max(0, n·l) · lit). */
-export function lambert(albedo: RGB, nDotL: number, lit: boolean): RGB {
-  const k = AMBIENT + (1 - AMBIENT) * (lit ? Math.max(0, nDotL) : 0);
-  return [albedo[0] * k, albedo[1] * k, albedo[2] * k];
-}
-
 /** GLSL declarations of the same constants, prepended to the preview shader. */
 export function shadingGlsl(): string {
   const v = (c: RGB): string => `vec3(${c.map((x) => x.toFixed(6)).join(', ')})`;
