@@ -9,7 +9,7 @@
   import { onMount } from 'svelte';
   import type { Propose } from './types';
   import {
-    DEFAULT_CAMERA,
+    cameraForScene,
     pixelAt,
     pixelBasis,
     rayThroughPixel,
@@ -34,6 +34,7 @@
     /** The validated setter: a picked pixel proposes ray.origin and ray.direction. */
     propose?: Propose;
     options?: PreviewOptions;
+    /** The camera; by default the 3D views' framing of the scene's sphere (cameraForScene). */
     camera?: Camera;
     /** Device-pixel-ratio cap: sharp on HiDPI, bounded cost. */
     maxDpr?: number;
@@ -49,7 +50,7 @@
     scene,
     propose,
     options = DEFAULT_OPTIONS,
-    camera = DEFAULT_CAMERA,
+    camera,
     maxDpr = 2,
     maxPixels = 1_500_000,
     workers = 2,
@@ -91,7 +92,8 @@
   );
   const width = $derived(Math.max(1, Math.round(cssW * scale)));
   const height = $derived(Math.max(1, Math.round(cssH * scale)));
-  const basis: PixelBasis = $derived(pixelBasis(camera, width, height));
+  const view: Camera = $derived(camera ?? cameraForScene(scene));
+  const basis: PixelBasis = $derived(pixelBasis(view, width, height));
   const built = $derived(frameFor(scene, basis, options));
   const frame: Frame = $derived(built.frame);
 
@@ -105,12 +107,13 @@
           : 'Starting…',
   );
 
-  // The marker shows while the scene's ray is still the one this preview set.
-  const markerOn = $derived(
-    picked !== null &&
-      sameVec(scene.ray.origin, picked.ray.origin) &&
-      sameVec(scene.ray.direction, picked.ray.direction),
-  );
+  // The marker shows while the scene's ray is the primary ray of the picked pixel (the camera
+  // or the size may have changed since, or the ray been edited).
+  const markerOn = $derived.by(() => {
+    if (picked === null || picked.col >= width || picked.row >= height) return false;
+    const now = rayThroughPixel(basis, picked.col, picked.row);
+    return sameVec(scene.ray.origin, now.origin) && sameVec(scene.ray.direction, now.direction);
+  });
 
   function sameVec(a: PixelRay['origin'], b: PixelRay['origin']): boolean {
     return a.x === b.x && a.y === b.y && a.z === b.z;

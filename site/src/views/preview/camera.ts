@@ -50,13 +50,29 @@ const unit = (a: V, what: string): V => {
   return scale(a, 1 / n);
 };
 
-/** The camera the preview starts with: the default scene seen from the front right, above. */
-export const DEFAULT_CAMERA: Camera = {
-  eye: { x: 4.4, y: 3.2, z: 6.4 },
-  target: { x: 0, y: 0.4, z: 0.3 },
-  up: { x: 0, y: 1, z: 0 },
-  fovYDeg: 45,
-};
+/**
+ * The preview's camera for a scene: the 3D views' framing (SceneRenderer: field of view 40°,
+ * looking along −(0.85, 0.55, 1.45) at the centre), centred on the sphere and far enough to
+ * show it with room around it. It depends on the sphere only, never on the ray, so picking a
+ * pixel (which changes the ray) does not move the camera.
+ */
+export const VIEW_DIRECTION: V = { x: 0.85, y: 0.55, z: 1.45 };
+export const FOV_Y_DEG = 40;
+
+export function cameraForScene(scene: {
+  readonly sphere: { readonly center: V; readonly radius: number };
+}): Camera {
+  const c = scene.sphere.center;
+  const size = Math.max(3 * scene.sphere.radius, 2.5);
+  const dist = (size / Math.sin(((FOV_Y_DEG / 2) * Math.PI) / 180)) * 1.12;
+  const dir = unit(VIEW_DIRECTION, 'view direction');
+  return {
+    eye: { x: c.x + dir.x * dist, y: c.y + dir.y * dist, z: c.z + dir.z * dist },
+    target: c,
+    up: { x: 0, y: 1, z: 0 },
+    fovYDeg: FOV_Y_DEG,
+  };
+}
 
 /** The pixel basis of `camera` for a width × height image. */
 export function pixelBasis(camera: Camera, width: number, height: number): PixelBasis {

@@ -9,7 +9,7 @@ import {
 } from 'rayhit';
 import { DEFAULT_SCENE } from '../../state/scene';
 import {
-  DEFAULT_CAMERA,
+  cameraForScene,
   pixelAt,
   pixelBasis,
   rayThroughPixel,
@@ -20,7 +20,26 @@ import { DEFAULT_OPTIONS, frameFor } from './frame';
 import { countWrong, emulatedImage, pairScene, referenceImage, shaderRays } from './precision';
 import { PRIM_NONE, PRIM_PLANE, PRIM_SPHERE, spawnTMin, ulp32 } from './shading';
 
+const DEFAULT_CAMERA = cameraForScene(DEFAULT_SCENE);
+
 describe('camera: pixel → ray', () => {
+  it('frames the sphere as the 3D views do, whatever the ray', () => {
+    const c = DEFAULT_SCENE.sphere.center;
+    expect(DEFAULT_CAMERA.target).toEqual(c);
+    expect(DEFAULT_CAMERA.fovYDeg).toBe(40);
+    const e = DEFAULT_CAMERA.eye;
+    const v = { x: e.x - c.x, y: e.y - c.y, z: e.z - c.z };
+    const k = Math.hypot(v.x, v.y, v.z) / Math.hypot(0.85, 0.55, 1.45);
+    expect(v.x / k).toBeCloseTo(0.85, 12);
+    expect(v.y / k).toBeCloseTo(0.55, 12);
+    expect(v.z / k).toBeCloseTo(1.45, 12);
+    const otherRay = {
+      ...DEFAULT_SCENE,
+      ray: { origin: { x: 9, y: 9, z: 9 }, direction: { x: 1, y: 0, z: 0 } },
+    };
+    expect(cameraForScene(otherRay)).toEqual(DEFAULT_CAMERA);
+  });
+
   it('the centre of the image looks at the target, corners span the field of view', () => {
     const b = pixelBasis(DEFAULT_CAMERA, 64, 40);
     const centre = rayThroughPixel(b, 31.5, 19.5); // col + ½ = 32, row + ½ = 20: the exact centre
