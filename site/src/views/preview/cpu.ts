@@ -20,8 +20,8 @@ import {
   PRIM_PLANE,
   PRIM_SPHERE,
   SPHERE_ALBEDO,
-  planeAlbedo,
-  sky,
+  planeAlbedoInto,
+  skyInto,
   spawnTMin,
 } from './shading';
 
@@ -187,7 +187,7 @@ export function renderBand(f: Frame, y0: number, y1: number, step: number): Band
       const wx = g(0) * ax + g(1) * ay + g(2) * az;
       const wy = g(4) * ax + g(5) * ay + g(6) * az;
       const wz = g(8) * ax + g(9) * ay + g(10) * az;
-      const len = Math.hypot(wx, wy, wz);
+      const len = Math.sqrt(wx * wx + wy * wy + wz * wz);
       sph.nx[k] = wx / len;
       sph.ny[k] = wy / len;
       sph.nz[k] = wz / len;
@@ -207,8 +207,10 @@ export function renderBand(f: Frame, y0: number, y1: number, step: number): Band
   const sSol = newSphereSolution();
   const pSol = newPlaneSolution();
   const L = f.light;
+  // Math.hypot is several times slower than sqrt in V8; these values are far from overflow.
   const pixelSize = Math.hypot(ex.x, ex.y, ex.z);
   const eyeLen = Math.hypot(eye.x, eye.y, eye.z);
+  const rgb = new Float64Array(3); // this band's colour scratch
 
   for (let j = 0; j < rows; j++) {
     for (let i = 0; i < cols; i++) {
@@ -221,13 +223,10 @@ export function renderBand(f: Frame, y0: number, y1: number, step: number): Band
       let prim = PRIM_NONE;
       let t = 0;
       let shadowed = false;
-      let r: number;
-      let g: number;
-      let b: number;
       if (sHit && (!pHit || (sph.t[k] as number) <= (pla.t[k] as number))) prim = PRIM_SPHERE;
       else if (pHit) prim = PRIM_PLANE;
       if (prim === PRIM_NONE) {
-        [r, g, b] = sky(dx, dy, dz);
+        skyInto(rgb, dx, dy, dz);
       } else {
         const hit = prim === PRIM_SPHERE ? sph : pla;
         t = hit.t[k] as number;
@@ -247,18 +246,24 @@ export function renderBand(f: Frame, y0: number, y1: number, step: number): Band
         const lit = nDotL > 0;
         if (lit && f.shadows) {
           const s =
-            eyeLen + Math.hypot(px, py, pz) + (prim === PRIM_SPHERE ? f.sphereScale : f.planeScale);
+            eyeLen +
+            Math.sqrt(px * px + py * py + pz * pz) +
+            (prim === PRIM_SPHERE ? f.sphereScale : f.planeScale);
           const tMin = f.naiveShadow ? 0 : spawnTMin(s, nDotL);
           shadowed = occluded(f, px, py, pz, tMin, sSol, pSol);
         }
-        const cosView = Math.abs(nx * dx + ny * dy + nz * dz) / Math.hypot(dx, dy, dz);
-        const albedo =
-          prim === PRIM_SPHERE ? SPHERE_ALBEDO : planeAlbedo(px, py, pz, t * pixelSize, cosView);
+        const cosView =
+          Math.abs(nx * dx + ny * dy + nz * dz) / Math.sqrt(dx * dx + dy * dy + dz * dz);
+        if (prim === PRIM_SPHERE) rgb.set(SPHERE_ALBEDO);
+        else planeAlbedoInto(rgb, px, py, pz, t * pixelSize, cosView);
         const kd = AMBIENT + (1 - AMBIENT) * (lit && !shadowed ? nDotL : 0);
-        r = albedo[0] * kd;
-        g = albedo[1] * kd;
-        b = albedo[2] * kd;
+        rgb[0] = (rgb[0] as number) * kd;
+        rgb[1] = (rgb[1] as number) * kd;
+        rgb[2] = (rgb[2] as number) * kd;
       }
+      const r = (rgb[0] as number) * 255;
+      const g = (rgb[1] as number) * 255;
+      const b = (rgb[2] as number) * 255;
       // Fill the block this sample stands for.
       const bx1 = Math.min(width, i * step + step);
       const by1 = Math.min(bandRows, j * step + step);
@@ -268,9 +273,9 @@ export function renderBand(f: Frame, y0: number, y1: number, step: number): Band
           tOut[o] = t;
           primOut[o] = prim;
           shadowOut[o] = shadowed ? 1 : 0;
-          rgba[o * 4] = r * 255;
-          rgba[o * 4 + 1] = g * 255;
-          rgba[o * 4 + 2] = b * 255;
+          rgba[o * 4] = r;
+          rgba[o * 4 + 1] = g;
+          rgba[o * 4 + 2] = b;
           rgba[o * 4 + 3] = 255;
         }
       }

@@ -60,31 +60,38 @@ export function checkerFade(footprint: number, cosView: number): number {
   return Math.min(1, Math.max(0, (footprint / Math.max(cosView, 0.05) - 0.15) / 0.35));
 }
 
-/** The plane's albedo at a point seen with the given pixel footprint and view angle. */
-export function planeAlbedo(
+/**
+ * The plane's albedo at a point seen with the given pixel footprint and view angle, written
+ * into `out` (the CPU renderer's per-band scratch: no allocation per pixel).
+ */
+export function planeAlbedoInto(
+  out: Float64Array,
   x: number,
   y: number,
   z: number,
   footprint: number,
   cosView: number,
-): RGB {
+): void {
   const c = checker(x, y, z) ? PLANE_LIGHT : PLANE_DARK;
   const f = checkerFade(footprint, cosView);
-  return [
-    c[0] + (PLANE_MEAN[0] - c[0]) * f,
-    c[1] + (PLANE_MEAN[1] - c[1]) * f,
-    c[2] + (PLANE_MEAN[2] - c[2]) * f,
-  ];
+  out[0] = c[0] + (PLANE_MEAN[0] - c[0]) * f;
+  out[1] = c[1] + (PLANE_MEAN[1] - c[1]) * f;
+  out[2] = c[2] + (PLANE_MEAN[2] - c[2]) * f;
 }
 
-/** Sky colour for a ray direction (not normalised). */
+/** Sky colour for a ray direction (not normalised), written into `out`. */
+export function skyInto(out: Float64Array, dx: number, dy: number, dz: number): void {
+  const s = 0.5 + (0.5 * dy) / Math.sqrt(dx * dx + dy * dy + dz * dz);
+  out[0] = SKY_HORIZON[0] + (SKY_ZENITH[0] - SKY_HORIZON[0]) * s;
+  out[1] = SKY_HORIZON[1] + (SKY_ZENITH[1] - SKY_HORIZON[1]) * s;
+  out[2] = SKY_HORIZON[2] + (SKY_ZENITH[2] - SKY_HORIZON[2]) * s;
+}
+
+/** Sky colour for a ray direction, as a new triple. */
 export function sky(dx: number, dy: number, dz: number): RGB {
-  const s = 0.5 + (0.5 * dy) / Math.hypot(dx, dy, dz);
-  return [
-    SKY_HORIZON[0] + (SKY_ZENITH[0] - SKY_HORIZON[0]) * s,
-    SKY_HORIZON[1] + (SKY_ZENITH[1] - SKY_HORIZON[1]) * s,
-    SKY_HORIZON[2] + (SKY_ZENITH[2] - SKY_HORIZON[2]) * s,
-  ];
+  const out = new Float64Array(3);
+  skyInto(out, dx, dy, dz);
+  return [out[0] as number, out[1] as number, out[2] as number];
 }
 
 /** GLSL declarations of the same constants, prepended to the preview shader. */
