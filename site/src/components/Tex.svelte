@@ -20,6 +20,28 @@
   let el: HTMLElement | undefined = $state();
   let rendered: string | null = null;
   let failed = $state(false);
+  // A formula wider than its line scrolls; a scrollable region must be reachable by keyboard.
+  let scrolls = $state(false);
+
+  let ro: ResizeObserver | null = null;
+  let check: (() => void) | null = null;
+
+  /** Re-measures when the line resizes and when fonts arrive (they widen the formula, not the line). */
+  function watch(target: HTMLElement): void {
+    if (!check) {
+      const measure = () => (scrolls = target.scrollWidth > target.clientWidth + 1);
+      check = measure;
+      ro = new ResizeObserver(measure);
+      ro.observe(target);
+      document.fonts?.addEventListener('loadingdone', measure);
+    }
+    check();
+  }
+
+  $effect(() => () => {
+    ro?.disconnect();
+    if (check) document.fonts?.removeEventListener('loadingdone', check);
+  });
 
   $effect(() => {
     const target = el;
@@ -34,6 +56,7 @@
         output: 'htmlAndMathml',
       });
       failed = false;
+      if (block || display) watch(target);
     } catch (err) {
       if (import.meta.env.DEV) throw err;
       // Production: show the source as plain text rather than a broken formula.
@@ -43,8 +66,10 @@
   });
 </script>
 
+<!-- svelte-ignore a11y_no_noninteractive_tabindex (only when it scrolls: keyboard users must reach the overflow) -->
 <span
   bind:this={el}
+  tabindex={scrolls ? 0 : undefined}
   class="tex"
   class:display
   class:block

@@ -102,7 +102,13 @@
       4,
     )} radii: computed t against the exact t; error in t units and in ulps of the exact t in that precision
   </p>
-  <div class="table-wrap">
+  <!-- svelte-ignore a11y_no_noninteractive_tabindex (a scrolling region must be reachable by keyboard) -->
+  <div
+    class="table-wrap"
+    role="region"
+    aria-label="Precision results, scrolls sideways"
+    tabindex="0"
+  >
     <table aria-describedby="precision-caption">
       <thead>
         <tr>
