@@ -540,7 +540,7 @@ async function dataDigest(
 }
 
 describe('rendering on demand, DPR and layout', () => {
-  it('draws only when something changed; the naive shadow toggle shows acne', async () => {
+  it('draws only when the image changes (not for a new ray); the naive shadow toggle shows acne', async () => {
     const { page, problems } = await open();
     await waitForPreview(page, 'gpu');
     const count = (): Promise<number> =>
@@ -565,6 +565,12 @@ describe('rendering on demand, DPR and layout', () => {
     await settle(page);
     const idle0 = await count();
     await page.waitForTimeout(700);
+    expect(await count()).toBe(idle0);
+    // Picking a pixel changes the ray, which the image does not show: no new frame.
+    const box = (await page.locator(PREVIEW).boundingBox())!;
+    await page.mouse.click(Math.round(box.x + box.width / 2), Math.round(box.y + box.height / 2));
+    await page.waitForTimeout(400);
+    await settle(page);
     expect(await count()).toBe(idle0);
     const clean = await shadowed();
     await page.locator('#pixels').getByLabel('naive shadow rays (tMin = 0)').check();

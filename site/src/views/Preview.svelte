@@ -6,7 +6,7 @@
   Enter) proposes that pixel's primary ray as the scene's ray, through the validated setter.
 -->
 <script lang="ts">
-  import { onMount } from 'svelte';
+  import { onMount, untrack } from 'svelte';
   import type { Propose } from './types';
   import {
     cameraForScene,
@@ -92,9 +92,35 @@
   );
   const width = $derived(Math.max(1, Math.round(cssW * scale)));
   const height = $derived(Math.max(1, Math.round(cssH * scale)));
-  const view: Camera = $derived(camera ?? cameraForScene(scene));
+  // Framed on what is drawn: the sphere, or the ellipsoid (M's translation, its largest scale).
+  const view: Camera = $derived(
+    camera ??
+      cameraForScene(
+        options.shape === 'ellipsoid'
+          ? {
+              sphere: {
+                center: scene.transform.translate,
+                radius: Math.max(
+                  Math.abs(scene.transform.scale.x),
+                  Math.abs(scene.transform.scale.y),
+                  Math.abs(scene.transform.scale.z),
+                  1e-6,
+                ),
+              },
+            }
+          : scene,
+      ),
+  );
   const basis: PixelBasis = $derived(pixelBasis(view, width, height));
-  const built = $derived(frameFor(scene, basis, options));
+  // The image depends on the sphere, the plane, the matrix, the options and the pixel basis,
+  // not on the ray (picking a pixel changes the ray): only these parts rebuild the frame.
+  const sceneKey = $derived(
+    JSON.stringify([scene.sphere, scene.plane, scene.transform, options, basis]),
+  );
+  const built = $derived.by(() => {
+    void sceneKey;
+    return untrack(() => frameFor(scene, basis, options));
+  });
   const frame: Frame = $derived(built.frame);
 
   const notice = $derived(
