@@ -44,7 +44,12 @@ function isMathCall(node: ts.Node, name: string): boolean {
 function roundEverything(solver: string): ts.TransformerFactory<ts.SourceFile> {
   return (context) => {
     const visit = (node: ts.Node): ts.Node => {
-      if (ts.isBinaryExpression(node) && ts.isCompoundAssignment(node.operatorToken.kind)) {
+      const op = ts.isBinaryExpression(node) ? node.operatorToken.kind : undefined;
+      if (
+        op !== undefined &&
+        op >= ts.SyntaxKind.FirstCompoundAssignment &&
+        op <= ts.SyntaxKind.LastCompoundAssignment
+      ) {
         throw new Error(`gen-f32: compound assignment at ${node.getText()}: write x = x op y`);
       }
       const visited = ts.visitEachChild(node, visit, context);
