@@ -81,6 +81,7 @@ function allSteps(scene = DEFAULT_SCENE): Step[] {
     ...rayDerivation(scene).steps,
     ...p.origin,
     ...p.steps,
+    ...s.origin,
     ...s.steps,
     ...s.halfB,
     s.minTrap,

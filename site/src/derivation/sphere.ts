@@ -5,6 +5,8 @@ import { fmt, fmtp, fmtVec, plain } from './fmt';
 import type { Step } from './types';
 
 export interface SphereDerivation {
+  /** The same derivation with C at the origin (L is then just O). */
+  readonly origin: readonly Step[];
   readonly steps: readonly Step[];
   /** The half-b form and the a = 1 simplification. */
   readonly halfB: readonly Step[];
@@ -142,6 +144,36 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
       decides: s.case !== 'no-real-roots',
     },
   ];
+  const s0 = sphereSteps(ray, { center: { x: 0, y: 0, z: 0 }, radius: r }, range);
+  const origin: Step[] = [
+    {
+      id: 'origin-eq',
+      title: 'A sphere at the origin',
+      sym: `|\\mathbf{P}|^2 = \\mathbf{P}\\cdot\\mathbf{P} = ${R}^2`,
+      num: `\\mathbf{P}\\cdot\\mathbf{P} = ${fmtp(r)}^2`,
+      why: 'With C = 0 the distance from the centre is just |P|, and |P|² is P·P.',
+      terms: ['r'],
+    },
+    {
+      id: 'origin-sub',
+      title: 'Substitute the ray and expand',
+      sym: `(${O} + ${T}${D})\\cdot(${O} + ${T}${D}) = (${D}\\cdot${D})\\,${T}^2 + 2(${O}\\cdot${D})\\,${T} + ${O}\\cdot${O} = ${R}^2`,
+      num: `${fmt(s0.a)}\\,${T}^2 + ${fmtp(s0.b)}\\,${T} + ${fmtp(s0.c)} = 0`,
+      why: 'The dot product distributes like multiplication; moving r² across gives a quadratic in t.',
+      terms: ['O', 'D', 't', 'r'],
+    },
+    {
+      id: 'origin-roots',
+      title: 'Its roots',
+      sym: `${T} = \\dfrac{-${B} \\pm \\sqrt{${B}^2 - 4${A}${Cc}}}{2${A}}`,
+      num:
+        s0.valid && s0.disc >= 0
+          ? `t_0 = ${fmt(s0.t0)},\\quad t_1 = ${fmt(s0.t1)}`
+          : `${DEL} ${s0.valid ? '< 0' : '= \\mathrm{NaN}'}:\\ \\text{no real roots}`,
+      why: 'Now move the sphere: replacing O by L = O − C is all it takes, as the general derivation shows.',
+      terms: ['t', 'a', 'b', 'c', 'Delta'],
+    },
+  ];
   const halfB: Step[] = [
     {
       id: 'half-b',
@@ -180,7 +212,7 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
     terms: ['t'],
     decides: s.t0 < tMin || s.disc < 0,
   };
-  return { steps, halfB, minTrap, solved: s, caseName: s.case, summary: sphereSummary(s) };
+  return { origin, steps, halfB, minTrap, solved: s, caseName: s.case, summary: sphereSummary(s) };
 }
 
 export function sphereSummary(s: SphereSteps): string {

@@ -39,6 +39,9 @@
       <Legend terms={['O', 'D', 't', 'C', 'r', 'L', 'a', 'b', 'c', 'Delta']} />
     </div>
     <div class="body">
+      <h3 class="sub">Centred at the origin</h3>
+      <Steps steps={d.origin} />
+      <h3 class="sub">Any centre</h3>
       <Steps steps={d.steps} caseLabel={s.case} />
       <h3 class="sub">f(t) = a t² + b t + c on the ray's t axis</h3>
       <FtPlot
