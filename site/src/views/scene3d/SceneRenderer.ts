@@ -43,6 +43,7 @@ import {
 import {
   add,
   anyPerpendicular,
+  dot as dotV,
   handlesFor,
   isFiniteV,
   len,
@@ -229,8 +230,10 @@ export class SceneRenderer {
       obj.scale.z = r;
     }
     this.renderer.render(this.scene, this.camera);
-    // Handle labels first: they never move, and the other labels step around them.
-    const labels = [...this.handleLabels, ...this.labels];
+    // Handle labels first (they never move), then markers, notes and ticks: the later ones
+    // step around the earlier ones.
+    const rank = { handle: 0, marker: 1, note: 2, tick: 3 } as const;
+    const labels = [...this.handleLabels, ...this.labels].sort((p, q) => rank[p.cls] - rank[q.cls]);
     this.onRender({ labels, labelPoints: labels.map((l) => this.project(l.anchor)) });
   }
 
@@ -327,38 +330,57 @@ export class SceneRenderer {
     return m;
   }
 
-  /** A cylinder from p to q, `px` pixels thick at the orbit target. */
-  private tube(p: V3, q: V3, colour: string, px: number, opacity = 1): Mesh | null {
+  /** A cylinder from p to q, `px` pixels thick at the orbit target; `overlay` draws it on top. */
+  private tube(
+    p: V3,
+    q: V3,
+    colour: string,
+    px: number,
+    opacity = 1,
+    overlay = false,
+  ): Mesh | null {
     const d = sub(q, p);
     const l = len(d);
     const u = normalize(d);
     if (!u || !(l > 0) || !isFiniteV(p)) return null;
-    const m = new Mesh(this.geo.cyl, this.mat('basic', colour, opacity));
+    const m = new Mesh(
+      this.geo.cyl,
+      overlay ? this.mat('overlay', colour) : this.mat('basic', colour, opacity),
+    );
     m.position.set(p.x + d.x / 2, p.y + d.y / 2, p.z + d.z / 2);
     m.quaternion.setFromUnitVectors(UP, new Vector3(u.x, u.y, u.z));
     m.scale.set(1, l, 1);
     if (opacity < 1) m.renderOrder = 2;
+    if (overlay) m.renderOrder = 6;
     this.content.add(m);
     this.tubes.push({ obj: m, px });
     return m;
   }
 
   /** A tube made of `n` dashes. */
-  private dashed(p: V3, q: V3, colour: string, px: number, n: number): void {
+  private dashed(p: V3, q: V3, colour: string, px: number, n: number, overlay = false): void {
     const d = sub(q, p);
     for (let i = 0; i < n; i++) {
       const a = add(p, scale(d, i / n));
       const b = add(p, scale(d, (i + 0.55) / n));
-      this.tube(a, b, colour, px);
+      this.tube(a, b, colour, px, 1, overlay);
     }
   }
 
-  /** An arrow from p along unit u, length l, with a cone head. */
-  private arrow(p: V3, u: V3, l: number, colour: string, dashedShaft = false): void {
+  /** An arrow from p along unit u, length l, with a cone head; `overlay` draws it on top. */
+  private arrow(
+    p: V3,
+    u: V3,
+    l: number,
+    colour: string,
+    dashedShaft = false,
+    overlay = false,
+  ): void {
     const neck = add(p, scale(u, l * 0.8));
-    if (dashedShaft) this.dashed(p, neck, colour, 2, 6);
-    else this.tube(p, neck, colour, 3);
-    const head = new Mesh(this.geo.cone, this.mat('basic', colour));
+    if (dashedShaft) this.dashed(p, neck, colour, 2.4, 6, overlay);
+    else this.tube(p, neck, colour, 3, 1, overlay);
+    const head = new Mesh(this.geo.cone, this.mat(overlay ? 'overlay' : 'basic', colour));
+    if (overlay) head.renderOrder = 6;
     const hl = l * 0.2;
     head.position.set(neck.x + (u.x * hl) / 2, neck.y + (u.y * hl) / 2, neck.z + (u.z * hl) / 2);
     head.quaternion.setFromUnitVectors(UP, new Vector3(u.x, u.y, u.z));
@@ -437,7 +459,7 @@ export class SceneRenderer {
             : TERM_COLOURS.t;
       const n = m.normal && normalize(m.normal);
       if (n && m.kind === 'miss') {
-        this.arrow(m.point, n, nl, STATE_COLOURS.miss, true);
+        this.arrow(m.point, n, nl, STATE_COLOURS.miss, true, true);
         this.labels.push({
           text: m.label,
           anchor: add(m.point, scale(n, nl)),
@@ -452,7 +474,8 @@ export class SceneRenderer {
       const text = withT ? `${m.label}  t = ${ts[i]}` : m.label;
       this.labels.push({ text, anchor: m.point, colour, cls: 'marker' });
       if (n) {
-        this.arrow(m.point, n, nl, TERM_COLOURS.n);
+        // Hit normals on top: they start on a surface and would hide in the window band.
+        this.arrow(m.point, n, nl, TERM_COLOURS.n, false, true);
         this.labels.push({
           text: 'normal',
           anchor: add(m.point, scale(n, nl)),
@@ -473,15 +496,24 @@ export class SceneRenderer {
     hi: number,
     b: Bounds,
   ): void {
-    const perp = anyPerpendicular(model.direction);
+    // Tick bars across the ray in the plane of the camera's up vector, so that their labels
+    // sit below the ray on screen (any perpendicular when the ray points straight up).
+    const up = this.camera.up;
+    const d = normalize(model.direction);
+    const upPerp = d && normalize(sub(v3(up.x, up.y, up.z), scale(d, dotV(d, up))));
+    const perp = upPerp ?? anyPerpendicular(model.direction);
     if (!perp || !(hi > lo)) return;
     const ticks = niceTicks(lo, hi, 8);
-    const labels = formatTicks(ticks, niceStep(hi - lo, 8));
+    const step = niceStep(hi - lo, 8);
+    const labels = formatTicks(ticks, step);
     const h = b.radius * 0.025;
+    // A marker's own label states its t: no tick label right under it.
+    const nearMarker = (t: number): boolean =>
+      model.markers.some((m) => Math.abs(m.t - t) < step * 0.3);
     ticks.forEach((t, i) => {
       const p = at(t);
       this.tube(add(p, scale(perp, -h)), add(p, scale(perp, h)), STATE_COLOURS.ray, 1.6);
-      if (t !== 0)
+      if (t !== 0 && !nearMarker(t))
         this.labels.push({
           text: `t=${labels[i]}`,
           anchor: add(p, scale(perp, -h * 2.2)),
