@@ -84,6 +84,18 @@ describe('LabelLayer', () => {
     expect(p.dataset.x).toBe('100.0');
   });
 
+  it('keeps a marker label off a handle dot', () => {
+    const root = fakeRoot(600, 400);
+    const layer = new LabelLayer(root as unknown as HTMLElement);
+    layer.place({
+      labels: [spec('C', 'handle', { handle: 'C' }), spec('hit (entry) t = 2')],
+      labelPoints: [at(200, 100), at(150, 98)],
+    });
+    const [c, hitLabel] = root.children as [FakeSpan, FakeSpan];
+    expect(pos(c)).toEqual([200, 100]);
+    expect(pos(hitLabel)[1]).toBeGreaterThanOrEqual(98 + 15);
+  });
+
   it('hides labels behind the camera and measures a label again only when its text changes', () => {
     const root = fakeRoot(600, 400);
     const layer = new LabelLayer(root as unknown as HTMLElement);

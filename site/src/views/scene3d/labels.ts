@@ -58,15 +58,20 @@ export class LabelLayer {
       return w;
     });
     const placed: Array<{ x: number; y: number; w: number }> = [];
-    const covers = (x: number, y: number, w: number): boolean =>
-      placed.some((q) => x < q.x + q.w + 4 && q.x < x + w + 4 && Math.abs(q.y - y) < CROWD_Y);
+    // Handle dots are obstacles too: a label over a handle would hide what to grab. (Boxes are
+    // in label coordinates, which sit about 8 px right of and below their anchors.)
+    const dots = shown.filter((l) => l.handle).map(({ x, y }) => ({ x: x - 18, y: y - 6, w: 20 }));
+    const hit = (x: number, y: number, w: number, q: { x: number; y: number; w: number }) =>
+      x < q.x + q.w + 4 && q.x < x + w + 4 && Math.abs(q.y - y) < CROWD_Y;
+    const covers = (x: number, y: number, w: number, handle: boolean): boolean =>
+      placed.some((q) => hit(x, y, w, q)) || (!handle && dots.some((q) => hit(x, y, w, q)));
     shown.forEach(({ s, x: x0, y: y0, handle }, i) => {
       const w = widths[i] ?? 0;
       let x = x0;
       let y = y0;
       // Handle labels step right past one another (two handles can share a point); other
       // labels step down past any label they would cover.
-      for (let k = 0; k < 6 && covers(x, y, w); k++) {
+      for (let k = 0; k < 6 && covers(x, y, w, handle); k++) {
         if (handle) x += w + 6;
         else y += CROWD_Y;
       }
