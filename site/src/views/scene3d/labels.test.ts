@@ -96,6 +96,18 @@ describe('LabelLayer', () => {
     expect(pos(hitLabel)[1]).toBeGreaterThanOrEqual(98 + 15);
   });
 
+  it('drops a tick label that would cover a marker label', () => {
+    const root = fakeRoot(600, 400);
+    const layer = new LabelLayer(root as unknown as HTMLElement);
+    layer.place({
+      labels: [spec('exit t = 3.6'), spec('t=4', 'tick'), spec('t=1', 'tick')],
+      labelPoints: [at(300, 200), at(310, 205), at(100, 300)],
+    });
+    const [, near, far] = root.children as [FakeSpan, FakeSpan, FakeSpan];
+    expect(near.hidden).toBe(true);
+    expect(far.hidden).toBe(false);
+  });
+
   it('hides labels behind the camera and measures a label again only when its text changes', () => {
     const root = fakeRoot(600, 400);
     const layer = new LabelLayer(root as unknown as HTMLElement);

@@ -21,7 +21,13 @@ export class LabelLayer {
       this.spans.push(s);
     }
     // Writes first, then one round of reads (widths), then the positions: a single layout.
-    const shown: Array<{ s: HTMLSpanElement; x: number; y: number; handle: boolean }> = [];
+    const shown: Array<{
+      s: HTMLSpanElement;
+      x: number;
+      y: number;
+      handle: boolean;
+      tick: boolean;
+    }> = [];
     this.spans.forEach((s, i) => {
       const l = r.labels[i];
       const p = r.labelPoints[i];
@@ -44,7 +50,7 @@ export class LabelLayer {
         delete s.dataset.x;
         delete s.dataset.y;
       }
-      shown.push({ s, x: p.x, y: p.y, handle: l.cls === 'handle' });
+      shown.push({ s, x: p.x, y: p.y, handle: l.cls === 'handle', tick: l.cls === 'tick' });
     });
     const W = this.root.clientWidth;
     const H = this.root.clientHeight;
@@ -65,21 +71,27 @@ export class LabelLayer {
       x < q.x + q.w + 4 && q.x < x + w + 4 && Math.abs(q.y - y) < CROWD_Y;
     const covers = (x: number, y: number, w: number, handle: boolean): boolean =>
       placed.some((q) => hit(x, y, w, q)) || (!handle && dots.some((q) => hit(x, y, w, q)));
-    shown.forEach(({ s, x: x0, y: y0, handle }, i) => {
+    // Keep the text inside the view (labels sit right of their anchor, by up to 14 px).
+    const clampX = (x: number, w: number): number =>
+      W > 0 ? Math.max(0, Math.min(x, W - w - 14)) : x;
+    const clampY = (y: number): number => (H > 0 ? Math.max(24, Math.min(y, H - 22)) : y);
+    shown.forEach(({ s, x: x0, y: y0, handle, tick }, i) => {
       const w = widths[i] ?? 0;
-      let x = x0;
-      let y = y0;
+      let x = clampX(x0, w);
+      let y = clampY(y0);
+      // A tick label that would cover anything is dropped: it is the least needed text.
+      if (tick && covers(x, y, w, false)) {
+        s.hidden = true;
+        return;
+      }
       // Handle labels step right past one another (two handles can share a point); other
       // labels step down past any label they would cover.
       for (let k = 0; k < 6 && covers(x, y, w, handle); k++) {
-        if (handle) x += w + 6;
-        else y += CROWD_Y;
+        if (handle) x = clampX(x + w + 6, w);
+        else y = clampY(y + CROWD_Y);
       }
       placed.push({ x, y, w });
-      // Keep the text inside the view (labels sit right of their anchor, by up to 14 px).
-      const cx = W > 0 ? Math.max(0, Math.min(x, W - w - 14)) : x;
-      const cy = H > 0 ? Math.max(24, Math.min(y, H - 22)) : y;
-      s.style.transform = `translate(${cx.toFixed(1)}px, ${cy.toFixed(1)}px)`;
+      s.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
     });
   }
 
