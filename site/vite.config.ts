@@ -11,7 +11,7 @@ function devWithoutCsp(): Plugin {
     name: 'rayhit-dev-without-csp',
     apply: 'serve',
     transformIndexHtml: (html) =>
-      html.replace(/<meta http-equiv="Content-Security-Policy"[^>]*>/, ''),
+      html.replace(/<meta\s+http-equiv="Content-Security-Policy"[^>]*>/, ''),
   };
 }
 

@@ -63,6 +63,10 @@
       Python. Drag the handles in the 3D views, or type into any field; the derivations, plots and
       the link in the address bar follow.
     </p>
+    <p class="reset">
+      <button type="button" onclick={() => store.reset()}>Reset the scene</button>
+      <span>The link in the address bar always holds the current scene: share it.</span>
+    </p>
     {#if store.notice}
       <div class="notice" role="alert">
         <p>{store.notice}</p>
@@ -157,6 +161,25 @@
     font-size: 1.08rem;
     color: var(--text-2);
     margin: 0;
+  }
+  .reset {
+    display: flex;
+    flex-wrap: wrap;
+    gap: 0.5rem 1rem;
+    align-items: center;
+    margin: 1rem 0 0;
+    color: var(--muted);
+    font-size: 0.92rem;
+  }
+  .reset button {
+    font: inherit;
+    min-height: 2.25rem;
+    padding: 0.2rem 0.75rem;
+    border: 1px solid var(--border-strong);
+    border-radius: 0.3rem;
+    background: #fff;
+    color: var(--text);
+    cursor: pointer;
   }
   .notice {
     margin-top: 1rem;

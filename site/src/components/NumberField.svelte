@@ -66,6 +66,12 @@
   }
 
   function onkeydown(e: KeyboardEvent): void {
+    if (e.key === 'Escape' && error !== null) {
+      // Back to the value the scene still has.
+      text = shown(value);
+      error = null;
+      return;
+    }
     if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
     e.preventDefault();
     if (!Number.isFinite(value)) return;

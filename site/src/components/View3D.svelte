@@ -5,9 +5,17 @@
   // catches up as soon as it is visible again.
   import { onMount, type Component } from 'svelte';
   import type { Propose, ViewModel } from '../views/types';
+  import { store } from '../state/store.svelte';
 
   type Props = { model: ViewModel; propose: Propose; label: string };
   let { model, propose, label }: Props = $props();
+
+  // A drag the store refused (out of range) is said next to the view it came from.
+  let refusal: string | null = $state(null);
+  const proposeHere: Propose = (path, value) => {
+    propose(path, value);
+    refusal = store.refusal;
+  };
 
   let View: Component<Props> | null = $state.raw(null);
   let failed: string | null = $state(null);
@@ -43,15 +51,21 @@
 
 <div class="view3d" bind:this={box}>
   {#if View}
-    <View model={shown} {propose} {label} />
+    <View model={shown} propose={proposeHere} {label} />
   {:else}
     <div class="placeholder">
       <p>{failed ? `The 3D view could not be loaded (${failed}).` : 'Loading the 3D view…'}</p>
     </div>
   {/if}
+  {#if refusal}<p class="refusal" role="status">Not moved: {refusal}</p>{/if}
 </div>
 
 <style>
+  .refusal {
+    margin: 0.25rem 0 0;
+    color: var(--error);
+    font-size: 0.9rem;
+  }
   .placeholder {
     aspect-ratio: 16 / 10;
     display: grid;

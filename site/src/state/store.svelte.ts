@@ -1,6 +1,6 @@
 // The one store: the scene as Svelte 5 state (plain data, replaced on every change, never
 // mutated in place), the validated setter, and the link in the URL hash.
-import { applySet, type Path, type Scene } from './scene';
+import { DEFAULT_SCENE, applySet, type Path, type Scene } from './scene';
 import { decodeScene, encodeScene } from './url';
 import type { Preset } from './presets';
 import type { HandlePath, V3 } from '../views/types';
@@ -38,6 +38,11 @@ class SceneStore {
     this.#commit(preset.scene);
     this.presetId = preset.id;
     this.#presetScene = preset.scene;
+  }
+
+  /** Back to the default scene. */
+  reset(): void {
+    this.#commit(DEFAULT_SCENE);
   }
 
   /** Reads the scene from a hash (on start); a rejected link leaves the default and a notice. */
