@@ -7,6 +7,7 @@ import type { PlaneDerivation } from './plane';
 import type { SphereDerivation } from './sphere';
 import type { TransformDerivation } from './transform';
 import { UNIT_SPHERE } from './transform';
+import { plain } from './fmt';
 
 function base(scene: Scene, kind: ViewModel['kind']) {
   return {
@@ -25,7 +26,9 @@ function hitMarker(r: Intersection, label: string): Marker[] {
 export function rayView(scene: Scene, probe: V3): ViewModel {
   return {
     ...base(scene, 'ray'),
-    markers: [{ t: scene.tProbe, point: probe, label: `t = ${scene.tProbe}`, kind: 'probe' }],
+    markers: [
+      { t: scene.tProbe, point: probe, label: `t = ${plain(scene.tProbe)}`, kind: 'probe' },
+    ],
     caseName: scene.tProbe < 0 ? 'behind the origin' : 'on the ray',
   };
 }

@@ -1,0 +1,71 @@
+import { describe, expect, it } from 'vitest';
+import { presetById } from '../state/presets';
+import { DEFAULT_SCENE } from '../state/scene';
+import { geometricDerivation } from './geometric';
+import { planeDerivation } from './plane';
+import { rayDerivation } from './ray';
+import { sphereDerivation } from './sphere';
+import { transformDerivation } from './transform';
+import { geometricView, marksOf, planeView, rayView, sphereView, transformView } from './views';
+
+const scene = (id: string) => presetById(id)!.scene;
+
+describe('view models', () => {
+  it('mark the entry as the hit and the exit as a root for two roots ahead', () => {
+    const m = sphereView(DEFAULT_SCENE, sphereDerivation(DEFAULT_SCENE));
+    expect(m.markers.map((x) => [x.t, x.kind, x.label])).toEqual([
+      [2, 'hit', 'hit (entry)'],
+      [3.6, 'root', 'exit'],
+    ]);
+    expect(m.markers[0]?.normal).toEqual({ x: -1, y: 0, z: 0 });
+    expect(m.caseName).toBe('hit');
+  });
+
+  it('mark the exit as the hit when the origin is inside, and nothing on a miss', () => {
+    const s = scene('sphere-inside');
+    const m = sphereView(s, sphereDerivation(s));
+    expect(m.markers.find((x) => x.kind === 'hit')?.label).toBe('hit (exit)');
+    const miss = scene('sphere-miss');
+    expect(sphereView(miss, sphereDerivation(miss)).markers).toEqual([]);
+  });
+
+  it('draw a behind plane at its negative t as a miss, and list the unchecked quotient', () => {
+    const s = scene('plane-behind');
+    const d = planeDerivation(s);
+    const m = planeView(s, d);
+    expect(m.caseName).toBe('behind');
+    expect(m.markers).toHaveLength(1);
+    expect(m.markers[0]?.kind).toBe('miss');
+    expect(m.markers[0]?.t).toBeCloseTo(-7 / 3, 12);
+    const par = scene('plane-parallel');
+    const dp = planeDerivation(par);
+    const marks = marksOf(planeView(par, dp), dp.solved.tRaw);
+    expect(marks).toEqual([{ t: -Infinity, label: 'unchecked n·(P₀−O)/(n·D)', kind: 'miss' }]);
+  });
+
+  it('carry the geometric overlay and the transform with its wrong normal', () => {
+    const g = geometricView(
+      DEFAULT_SCENE,
+      geometricDerivation(DEFAULT_SCENE),
+      sphereDerivation(DEFAULT_SCENE),
+    );
+    expect(g.kind).toBe('geometric');
+    expect(g.geometric?.tca).toBeCloseTo(2.8, 12);
+    expect(g.geometric?.halfChord).toBeCloseTo(0.8, 12);
+    const t = transformView(DEFAULT_SCENE, transformDerivation(DEFAULT_SCENE));
+    expect(t.matrix).toHaveLength(16);
+    expect(t.markers.map((x) => x.label)).toEqual([
+      'plane hit',
+      'M·n (wrong)',
+      'ellipsoid hit',
+      'M·n (wrong)',
+    ]);
+    const r = rayView(DEFAULT_SCENE, rayDerivation(DEFAULT_SCENE).probe);
+    expect(r.markers[0]).toEqual({
+      t: 1.5,
+      point: { x: -1.5, y: 1.25, z: 0.5 },
+      label: 't = 1.5',
+      kind: 'probe',
+    });
+  });
+});
