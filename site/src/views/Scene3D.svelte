@@ -429,19 +429,15 @@
   .overlay :global(.label-handle) {
     font-weight: 700;
     font-size: 14px;
-    margin: -24px 0 0 9px;
   }
   .overlay :global(.label-marker) {
     font-weight: 600;
-    margin: 8px 0 0 8px;
   }
   .overlay :global(.label-tick) {
     font-size: 11px;
-    margin: 2px 0 0 -14px;
   }
   .overlay :global(.label-note) {
     font-style: italic;
-    margin: -8px 0 0 6px;
   }
   .notice {
     position: absolute;

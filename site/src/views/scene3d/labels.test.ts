@@ -51,7 +51,7 @@ describe('LabelLayer', () => {
     const s = root.children[0]!;
     expect(s.textContent).toBe('<b>hit</b>');
     expect(s.className).toBe('label label-marker');
-    expect(pos(s)).toEqual([100, 100]);
+    expect(pos(s)).toEqual([108, 108]); // a marker's label sits 8 px right of and below it
   });
 
   it('keeps labels inside the view', () => {
@@ -59,8 +59,8 @@ describe('LabelLayer', () => {
     const layer = new LabelLayer(root as unknown as HTMLElement);
     layer.place({ labels: [spec('exit t = 3.6')], labelPoints: [at(195, 149)] });
     const [x, y] = pos(root.children[0]!);
-    expect(x + 12 * 7 + 14).toBeLessThanOrEqual(200);
-    expect(y).toBeLessThanOrEqual(150 - 22);
+    expect(x + 12 * 7).toBeLessThanOrEqual(200);
+    expect(y).toBeLessThanOrEqual(150 - 18);
   });
 
   it('steps a covering label down a line, and a covering handle label to the right', () => {
@@ -92,8 +92,8 @@ describe('LabelLayer', () => {
       labelPoints: [at(200, 100), at(150, 98)],
     });
     const [c, hitLabel] = root.children as [FakeSpan, FakeSpan];
-    expect(pos(c)).toEqual([200, 100]);
-    expect(pos(hitLabel)[1]).toBeGreaterThanOrEqual(98 + 15);
+    expect(pos(c)).toEqual([209, 76]); // a handle's label sits up and right of its dot
+    expect(pos(hitLabel)[1]).toBeGreaterThanOrEqual(98 + 8 + 15);
   });
 
   it('drops a tick label that would cover a marker label', () => {

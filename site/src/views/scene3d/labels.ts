@@ -7,6 +7,14 @@ import type { RenderReport } from './SceneRenderer';
 /** Line height (px): a label covering an earlier one moves down by this much. */
 const CROWD_Y = 15;
 
+/** Where each kind of label sits relative to its anchor (px): boxes and drawing agree. */
+const OFFSET = {
+  handle: { x: 9, y: -24 },
+  marker: { x: 8, y: 8 },
+  tick: { x: -14, y: 2 },
+  note: { x: 6, y: -8 },
+} as const;
+
 export class LabelLayer {
   private spans: HTMLSpanElement[] = [];
   private measured = new WeakMap<HTMLSpanElement, { key: string; w: number }>();
@@ -43,14 +51,21 @@ export class LabelLayer {
       // Where the handle itself is, in canvas pixels: lets a browser test aim a drag at it.
       if (l.handle) {
         s.dataset.handle = l.handle;
-        s.dataset.x = p.x.toFixed(1);
+        s.dataset.x = p.x.toFixed(1); // the anchor, not the label's offset position
         s.dataset.y = p.y.toFixed(1);
       } else if (s.dataset.handle) {
         delete s.dataset.handle;
         delete s.dataset.x;
         delete s.dataset.y;
       }
-      shown.push({ s, x: p.x, y: p.y, handle: l.cls === 'handle', tick: l.cls === 'tick' });
+      const o = OFFSET[l.cls];
+      shown.push({
+        s,
+        x: p.x + o.x,
+        y: p.y + o.y,
+        handle: l.cls === 'handle',
+        tick: l.cls === 'tick',
+      });
     });
     const W = this.root.clientWidth;
     const H = this.root.clientHeight;
@@ -64,17 +79,18 @@ export class LabelLayer {
       return w;
     });
     const placed: Array<{ x: number; y: number; w: number }> = [];
-    // Handle dots are obstacles too: a label over a handle would hide what to grab. (Boxes are
-    // in label coordinates, which sit about 8 px right of and below their anchors.)
-    const dots = shown.filter((l) => l.handle).map(({ x, y }) => ({ x: x - 18, y: y - 6, w: 20 }));
+    // Handle dots are obstacles too: a label over a handle would hide what to grab.
+    const dots = shown
+      .filter((l) => l.handle)
+      .map(({ x, y }) => ({ x: x - OFFSET.handle.x - 9, y: y - OFFSET.handle.y - 8, w: 18 }));
     const hit = (x: number, y: number, w: number, q: { x: number; y: number; w: number }) =>
       x < q.x + q.w + 4 && q.x < x + w + 4 && Math.abs(q.y - y) < CROWD_Y;
     const covers = (x: number, y: number, w: number, handle: boolean): boolean =>
       placed.some((q) => hit(x, y, w, q)) || (!handle && dots.some((q) => hit(x, y, w, q)));
-    // Keep the text inside the view (labels sit right of their anchor, by up to 14 px).
+    // Keep the text inside the view.
     const clampX = (x: number, w: number): number =>
-      W > 0 ? Math.max(0, Math.min(x, W - w - 14)) : x;
-    const clampY = (y: number): number => (H > 0 ? Math.max(24, Math.min(y, H - 22)) : y);
+      W > 0 ? Math.max(2, Math.min(x, W - w - 2)) : x;
+    const clampY = (y: number): number => (H > 0 ? Math.max(2, Math.min(y, H - 18)) : y);
     shown.forEach(({ s, x: x0, y: y0, handle, tick }, i) => {
       const w = widths[i] ?? 0;
       let x = clampX(x0, w);
