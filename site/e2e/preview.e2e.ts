@@ -166,12 +166,12 @@ describe('the preview on the GPU agrees with the CPU fallback', () => {
 
 describe('pixel → ray', () => {
   it('a clicked or keyboard-picked pixel becomes the scene ray, the camera ray, at the shader depth', async () => {
-    const { page, problems } = await open();
+    // Tall enough that the whole image fits below the sticky header: a click's focus then
+    // scrolls nothing, so the pixel under the pointer stays the pixel clicked.
+    const { page, problems } = await open({ viewport: { width: 1280, height: 1100 } });
     await waitForPreview(page, 'gpu');
     const frame = page.locator(`${PREVIEW}`);
-    await frame.scrollIntoViewIfNeeded();
-    const box = await frame.boundingBox();
-    if (!box) throw new Error('no preview box');
+    await frame.evaluate((el) => el.scrollIntoView({ block: 'center' }));
     // Sphere, near plane, far plane, then a sky pixel found in the shader's own data image.
     const sky = await page.evaluate(async (sel) => {
       type P = { readData(): Promise<{ prim: Uint8Array; width: number; height: number }> };
@@ -197,6 +197,10 @@ describe('pixel → ray', () => {
     ];
     const kinds = new Set<number>();
     for (const [fx, fy] of spots) {
+      // Read the box at each click: a new ray re-typesets the sections above, which may shift
+      // the preview by a fraction of a pixel after the click.
+      const box = await frame.boundingBox();
+      if (!box) throw new Error('no preview box');
       // Whole CSS pixels: Chromium's mouse events carry integer client coordinates.
       const x = Math.round(box.x + fx * box.width);
       const y = Math.round(box.y + fy * box.height);

@@ -82,6 +82,7 @@
   let renders = 0;
   let firstImageMs: number | null = null;
   let lastCpu: CpuImage | null = null;
+  let lastCpuFrame: Frame | null = null;
   let cpuWaiters: ((img: CpuImage) => void)[] = [];
   /** The CPU passes drawn so far, in order (the tests check coarse comes first). */
   const cpuPasses: ('coarse' | 'full')[] = [];
@@ -166,7 +167,14 @@
     if (path === 'gpu' && gpu) {
       if (glCanvas.width !== width) glCanvas.width = width;
       if (glCanvas.height !== height) glCanvas.height = height;
-      gpu.render(frame);
+      try {
+        gpu.render(frame);
+      } catch (err) {
+        // A program for these options did not compile here: draw this scene on the CPU.
+        gpu = null;
+        useCpu(err instanceof Error ? err.message : 'the shader did not compile');
+        return;
+      }
       renders++;
       if (firstImageMs === null) firstImageMs = performance.now();
     } else if (path === 'cpu') {
@@ -200,6 +208,7 @@
         if (firstImageMs === null) firstImageMs = performance.now();
         if (pass === 'full') {
           lastCpu = img;
+          lastCpuFrame = f;
           const waiting = cpuWaiters;
           cpuWaiters = [];
           for (const w of waiting) w(img);
@@ -215,6 +224,7 @@
     why = reason;
     path = 'cpu';
     lastCpu = null;
+    lastCpuFrame = null;
     schedule();
   }
 
@@ -303,7 +313,7 @@
   /** The data image of the current frame from whichever path is active. */
   async function readData(): Promise<DataImage & { path: string }> {
     if (path === 'gpu' && gpu) return { ...gpu.readData(frame), path };
-    if (lastCpu && lastCpu.width === width && lastCpu.height === height && cpuPass === 'full') {
+    if (lastCpu && lastCpuFrame === frame && cpuPass === 'full') {
       return { ...lastCpu, path };
     }
     const img = await new Promise<CpuImage>((resolve) => cpuWaiters.push(resolve));
