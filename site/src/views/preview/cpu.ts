@@ -138,7 +138,58 @@ function occluded(
  * Traces rows [y0, y1) with one sample per step × step block (its lower-left pixel), the block
  * filled with that sample: step 8 is the coarse first pass, step 1 the full image.
  */
-export function renderBand(f: Frame, y0: number, y1: number, step: number): Band {
+/**
+ * Working arrays a caller may keep between bands (a worker keeps one), so that a frame does
+ * not allocate its ray and hit arrays anew for every band; they grow to the largest band.
+ */
+export class BandScratch {
+  #n = 0;
+  #rays = batch(0);
+  #obj = batch(0);
+  #sph = output(0);
+  #pla = output(0);
+
+  /** Arrays of at least n entries (views of exactly n). */
+  get(n: number): {
+    rays: ReturnType<typeof batch>;
+    obj: ReturnType<typeof batch>;
+    sph: ReturnType<typeof output>;
+    pla: ReturnType<typeof output>;
+  } {
+    if (n > this.#n) {
+      this.#n = n;
+      this.#rays = batch(n);
+      this.#obj = batch(n);
+      this.#sph = output(n);
+      this.#pla = output(n);
+    }
+    const cut = <T extends Float64Array | Uint8Array>(a: T): T => a.subarray(0, n) as T;
+    const b = (x: ReturnType<typeof batch>): ReturnType<typeof batch> => ({
+      ox: cut(x.ox),
+      oy: cut(x.oy),
+      oz: cut(x.oz),
+      dx: cut(x.dx),
+      dy: cut(x.dy),
+      dz: cut(x.dz),
+    });
+    const o = (x: ReturnType<typeof output>): ReturnType<typeof output> => ({
+      t: cut(x.t),
+      reason: cut(x.reason),
+      nx: cut(x.nx),
+      ny: cut(x.ny),
+      nz: cut(x.nz),
+    });
+    return { rays: b(this.#rays), obj: b(this.#obj), sph: o(this.#sph), pla: o(this.#pla) };
+  }
+}
+
+export function renderBand(
+  f: Frame,
+  y0: number,
+  y1: number,
+  step: number,
+  scratch: BandScratch = new BandScratch(),
+): Band {
   const { width } = f.basis;
   if (!(Number.isInteger(step) && step >= 1))
     throw new RangeError(`renderBand: step ${step} must be an integer ≥ 1`);
@@ -155,7 +206,8 @@ export function renderBand(f: Frame, y0: number, y1: number, step: number): Band
   const rows = Math.ceil((y1 - y0) / step);
   const n = cols * rows;
   const { eye, base, dx: ex, dy: ey } = f.basis;
-  const rays = batch(n);
+  const work = scratch.get(n);
+  const rays = work.rays;
   for (let j = 0; j < rows; j++) {
     const y = y0 + j * step + 0.5;
     for (let i = 0; i < cols; i++) {
@@ -171,9 +223,9 @@ export function renderBand(f: Frame, y0: number, y1: number, step: number): Band
     }
   }
   const range = { tMin: 0, tMax: Infinity };
-  const sph = output(n);
+  const sph = work.sph;
   if (f.shape === 1) {
-    const obj = batch(n);
+    const obj = work.obj;
     toObject(f.worldToObject, rays, obj);
     intersectSphereBatch(obj, { center: { x: 0, y: 0, z: 0 }, radius: 1 }, range, sph);
     // Object-space normals back to world space with (M⁻¹)ᵀ, normalised.
@@ -195,7 +247,7 @@ export function renderBand(f: Frame, y0: number, y1: number, step: number): Band
   } else {
     intersectSphereBatch(rays, { center: f.center, radius: f.radius }, range, sph);
   }
-  const pla = output(n);
+  const pla = work.pla;
   if (f.plane) intersectPlaneBatch(rays, f.plane, range, pla);
   else pla.reason.fill(REASON_CODE.parallel);
 

@@ -1,6 +1,6 @@
 // A CPU fallback worker: renders one band of rows per message with the library (cpu.ts) and
 // sends the pixels back, transferring the buffers.
-import { renderBand } from './cpu';
+import { BandScratch, renderBand } from './cpu';
 import type { Frame } from './frame';
 
 export interface BandTask {
@@ -11,10 +11,13 @@ export interface BandTask {
   readonly step: number;
 }
 
+// Kept between bands: the ray and hit arrays are reused, only the results are new.
+const scratch = new BandScratch();
+
 self.onmessage = (e: MessageEvent<BandTask>) => {
   const { job, frame, y0, y1, step } = e.data;
   try {
-    const band = renderBand(frame, y0, y1, step);
+    const band = renderBand(frame, y0, y1, step, scratch);
     (self as unknown as Worker).postMessage({ job, band }, [
       band.rgba.buffer,
       band.t.buffer,
