@@ -1,6 +1,7 @@
 import { defineConfig, type Plugin } from 'vite';
 import { svelte } from '@sveltejs/vite-plugin-svelte';
 import { fileURLToPath } from 'node:url';
+import { readFileSync } from 'node:fs';
 
 const repoRoot = fileURLToPath(new URL('..', import.meta.url));
 
@@ -15,10 +16,38 @@ function devWithoutCsp(): Plugin {
   };
 }
 
+// `virtual:vector-stats`: how many shared test vectors there are, counted at build time (the
+// Code section says it without shipping the 280 KB file).
+function vectorStats(): Plugin {
+  const id = 'virtual:vector-stats';
+  const file = fileURLToPath(new URL('../vectors/rayhit-vectors.json', import.meta.url));
+  return {
+    name: 'rayhit-vector-stats',
+    resolveId: (source) => (source === id ? '\0' + id : null),
+    load(resolved) {
+      if (resolved !== '\0' + id) return null;
+      this.addWatchFile(file);
+      let stats: { cases: number; sphere: number; plane: number } | null;
+      try {
+        const cases = (JSON.parse(readFileSync(file, 'utf8')) as { cases: { primitive: string }[] })
+          .cases;
+        stats = {
+          cases: cases.length,
+          sphere: cases.filter((c) => c.primitive === 'sphere').length,
+          plane: cases.filter((c) => c.primitive === 'plane').length,
+        };
+      } catch {
+        stats = null;
+      }
+      return `export default ${JSON.stringify(stats)};`;
+    },
+  };
+}
+
 export default defineConfig({
   root: fileURLToPath(new URL('.', import.meta.url)),
   base: './',
-  plugins: [svelte(), devWithoutCsp()],
+  plugins: [svelte(), devWithoutCsp(), vectorStats()],
   resolve: {
     // One source of truth: the page compiles the library's sources directly.
     alias: { rayhit: fileURLToPath(new URL('../packages/rayhit/src/index.ts', import.meta.url)) },

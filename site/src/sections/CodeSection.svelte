@@ -3,6 +3,7 @@
   // fetched when this section is first shown, highlighted by a lazily loaded Prism.
   import { onMount } from 'svelte';
   import { tokenize, type Lang, type Tok } from '../components/highlight';
+  import vectorStats from 'virtual:vector-stats';
 
   type Loader = () => Promise<string>;
   // Only files that exist are matched, so a port that is not there yet simply has no tab.
@@ -128,6 +129,13 @@
     names match the derivation: <code>denom</code>, <code>numer</code>, <code>halfB</code>,
     <code>disc</code>, <code>t0</code>, <code>t1</code>.
   </p>
+  {#if vectorStats}
+    <p class="prose vectors">
+      Every implementation here is run against the same {vectorStats.cases} shared test vectors ({vectorStats.sphere}
+      sphere, {vectorStats.plane} plane cases in <code>vectors/rayhit-vectors.json</code>, generated
+      by an exact oracle) by <code>npm test</code>.
+    </p>
+  {/if}
   {#if tabs.length === 0}
     <p>No source files were found at build time.</p>
   {:else}
