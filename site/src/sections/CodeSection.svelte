@@ -9,6 +9,8 @@
   // Only files that exist are matched, so a port that is not there yet simply has no tab.
   const files = import.meta.glob<string>(
     [
+      '../../../packages/rayhit/src/kernel/plane.ts',
+      '../../../packages/rayhit/src/kernel/sphere.ts',
       '../../../packages/rayhit/src/plane.ts',
       '../../../packages/rayhit/src/sphere.ts',
       '../../../ports/glsl/rayhit.glsl',
@@ -42,7 +44,12 @@
     files: Object.entries(files)
       .filter(([p]) => l.match.test(p))
       .map(([p, load]) => ({ path: p.replace(/^(\.\.\/)+/, ''), load }))
-      .sort((a, b) => a.path.localeCompare(b.path)),
+      // The kernels first (…/kernel/…), then the wrappers built on them.
+      .sort(
+        (a, b) =>
+          Number(!a.path.includes('/kernel/')) - Number(!b.path.includes('/kernel/')) ||
+          a.path.localeCompare(b.path),
+      ),
   })).filter((t) => t.files.length > 0);
 
   let selected = $state(0);
