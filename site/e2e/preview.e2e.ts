@@ -11,6 +11,7 @@
 //  - precision pair at 4096 radii: textbook ≥ 50% of pixels wrong, RTG ≤ 0.1% (measured: 94%
 //    and 0%).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { AxeBuilder } from '@axe-core/playwright';
 import type { Browser, Page } from 'playwright-core';
 import { intersectRayPlane, intersectRaySphere } from 'rayhit';
 import {
@@ -630,7 +631,7 @@ describe('rendering on demand, DPR and layout', () => {
 });
 
 describe('as a reader sees it', () => {
-  it('at 390×844 and 1440×900: no console errors, no CSP violations (screenshots in test-results/)', async () => {
+  it('at 390×844 and 1440×900: no console errors, CSP or axe violations (screenshots in test-results/)', async () => {
     for (const viewport of [
       { width: 390, height: 844 },
       { width: 1440, height: 900 },
@@ -647,6 +648,14 @@ describe('as a reader sees it', () => {
       await pair
         .locator('[data-kind="precision-pair"]')
         .screenshot({ path: `test-results/precision-pair-${viewport.width}.png` });
+      const axe = await new AxeBuilder({ page }).include('#pixels').analyze();
+      expect(
+        axe.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`),
+      ).toEqual([]);
+      const axePair = await new AxeBuilder({ page: pair })
+        .include('[data-kind="precision-pair"]')
+        .analyze();
+      expect(axePair.violations.map((v) => v.id)).toEqual([]);
       expect(allProblems(problems)).toEqual([]);
     }
     for (const o of opened)
