@@ -147,6 +147,10 @@ if (!process.env.QUICK) {
     x: Number(el.dataset.x),
     y: Number(el.dataset.y),
   }));
+  // site/e2e reads a handle's position from its label's transform: it must be the anchor.
+  const tf = await label.evaluate((el) => el.style.transform);
+  if (tf !== `translate(${anchor.x.toFixed(1)}px, ${anchor.y.toFixed(1)}px)`)
+    problems.push(`handle label transform ${tf} is not its anchor ${JSON.stringify(anchor)}`);
   if (!box || !lb || !anchor) problems.push('drag: no O handle label found');
   else {
     const x = box.x + anchor.x;

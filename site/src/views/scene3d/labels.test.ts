@@ -10,7 +10,11 @@ class FakeSpan {
   className = '';
   hidden = false;
   dataset: Record<string, string> = {};
-  style: { color: string; transform: string } = { color: '', transform: '' };
+  style: { color: string; transform: string; margin: string } = {
+    color: '',
+    transform: '',
+    margin: '',
+  };
   measured = 0;
   get offsetWidth(): number {
     this.measured++;
@@ -51,7 +55,9 @@ describe('LabelLayer', () => {
     const s = root.children[0]!;
     expect(s.textContent).toBe('<b>hit</b>');
     expect(s.className).toBe('label label-marker');
-    expect(pos(s)).toEqual([108, 108]); // a marker's label sits 8 px right of and below it
+    // The transform is the anchor; the margin puts a marker's label 8 px right of and below it.
+    expect(pos(s)).toEqual([100, 100]);
+    expect(s.style.margin).toBe('8px 0 0 8px');
   });
 
   it('keeps labels inside the view', () => {
@@ -59,8 +65,8 @@ describe('LabelLayer', () => {
     const layer = new LabelLayer(root as unknown as HTMLElement);
     layer.place({ labels: [spec('exit t = 3.6')], labelPoints: [at(195, 149)] });
     const [x, y] = pos(root.children[0]!);
-    expect(x + 12 * 7).toBeLessThanOrEqual(200);
-    expect(y).toBeLessThanOrEqual(150 - 18);
+    expect(x + 8 + 12 * 7).toBeLessThanOrEqual(200);
+    expect(y + 8).toBeLessThanOrEqual(150 - 18);
   });
 
   it('steps a covering label down a line, and a covering handle label to the right', () => {
@@ -92,8 +98,8 @@ describe('LabelLayer', () => {
       labelPoints: [at(200, 100), at(150, 98)],
     });
     const [c, hitLabel] = root.children as [FakeSpan, FakeSpan];
-    expect(pos(c)).toEqual([209, 76]); // a handle's label sits up and right of its dot
-    expect(pos(hitLabel)[1]).toBeGreaterThanOrEqual(98 + 8 + 15);
+    expect(pos(c)).toEqual([200, 100]); // a handle label's transform is the handle itself
+    expect(pos(hitLabel)[1]).toBeGreaterThanOrEqual(98 + 15);
   });
 
   it('drops a tick label that would cover a marker label', () => {

@@ -31,6 +31,7 @@ export class LabelLayer {
     // Writes first, then one round of reads (widths), then the positions: a single layout.
     const shown: Array<{
       s: HTMLSpanElement;
+      o: { readonly x: number; readonly y: number };
       x: number;
       y: number;
       handle: boolean;
@@ -59,8 +60,12 @@ export class LabelLayer {
         delete s.dataset.y;
       }
       const o = OFFSET[l.cls];
+      // The offset goes in the margin, so the transform stays the anchor (plus any nudge).
+      const margin = `${o.y}px 0 0 ${o.x}px`;
+      if (s.style.margin !== margin) s.style.margin = margin;
       shown.push({
         s,
+        o,
         x: p.x + o.x,
         y: p.y + o.y,
         handle: l.cls === 'handle',
@@ -91,7 +96,7 @@ export class LabelLayer {
     const clampX = (x: number, w: number): number =>
       W > 0 ? Math.max(2, Math.min(x, W - w - 2)) : x;
     const clampY = (y: number): number => (H > 0 ? Math.max(2, Math.min(y, H - 18)) : y);
-    shown.forEach(({ s, x: x0, y: y0, handle, tick }, i) => {
+    shown.forEach(({ s, o, x: x0, y: y0, handle, tick }, i) => {
       const w = widths[i] ?? 0;
       let x = clampX(x0, w);
       let y = clampY(y0);
@@ -107,7 +112,7 @@ export class LabelLayer {
         else y = clampY(y + CROWD_Y);
       }
       placed.push({ x, y, w });
-      s.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+      s.style.transform = `translate(${(x - o.x).toFixed(1)}px, ${(y - o.y).toFixed(1)}px)`;
     });
   }
 
