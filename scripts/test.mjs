@@ -7,8 +7,8 @@
 // A port whose toolchain is missing is reported loudly as skipped on a developer's machine;
 // under CI (CI=true) a missing toolchain is a failure.
 
-import { spawnSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
+import { spawn, spawnSync } from 'node:child_process';
+import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
@@ -38,12 +38,12 @@ const steps = [
     'npx',
     ['tsx', 'vectors/generate.ts', '--check'],
   ],
-  ['unit and property tests (vitest)', 'npx', ['vitest', 'run']],
-  ['ports: C', 'bash', ['ports/c/test.sh'], () => has('gcc')],
-  ['ports: Rust', 'bash', ['ports/rust/test.sh'], () => has('cargo')],
-  ['ports: Python', 'bash', ['ports/python/test.sh'], pythonTools],
+  ['unit and property tests (vitest)', 'npx', ['vitest', 'run'], undefined, 'typescript'],
+  ['ports: C', 'bash', ['ports/c/test.sh'], () => has('gcc'), 'c'],
+  ['ports: Rust', 'bash', ['ports/rust/test.sh'], () => has('cargo'), 'rust'],
+  ['ports: Python', 'bash', ['ports/python/test.sh'], pythonTools, 'python'],
+  ['ports: GLSL in Chromium', 'bash', ['ports/glsl/test.sh'], chromium, 'glsl'],
   ['build: site', 'npm', ['run', '--silent', 'build']],
-  ['ports: GLSL in Chromium', 'bash', ['ports/glsl/test.sh'], chromium],
   [
     'browser tests (Chromium)',
     'npx',
@@ -52,13 +52,35 @@ const steps = [
   ],
 ];
 
+// Each port's vector runner prints "vectors: N passed, M failed"; the Code section of the page
+// shows the last run's counts (read at build time from .test-results/vectors.json).
+const VECTOR_LINE = /^(?:\S+ )?vectors: (\d+) passed, (\d+) failed/m;
+const vectorResults = {};
+
+/** Runs a command, echoing its output, and resolves with its exit code and stdout. */
+function run(command, args) {
+  return new Promise((resolve) => {
+    const child = spawn(command, args, {
+      cwd: root,
+      env: process.env,
+      stdio: ['ignore', 'pipe', 'inherit'],
+    });
+    let out = '';
+    child.stdout.on('data', (chunk) => {
+      process.stdout.write(chunk);
+      out += chunk;
+    });
+    child.on('close', (code, signal) => resolve({ status: code, signal, out }));
+  });
+}
+
 const only = process.argv.slice(2);
 const selected = only.length
   ? steps.filter(([name]) => only.some((w) => name.startsWith(w)))
   : steps;
 const results = [];
 
-for (const [name, command, args, needs] of selected) {
+for (const [name, command, args, needs, vectorsKey] of selected) {
   if (needs && !needs()) {
     const msg = `MISSING TOOLCHAIN for "${name}"`;
     if (ci) {
@@ -72,7 +94,20 @@ for (const [name, command, args, needs] of selected) {
   }
   console.log(`\n▶ ${name}: ${command} ${args.join(' ')}`);
   const started = Date.now();
-  const r = spawnSync(command, args, { cwd: root, stdio: 'inherit', env: process.env });
+  const r = await run(command, args);
+  const m = vectorsKey ? VECTOR_LINE.exec(r.out.replace(/\x1b\[[0-9;]*m/g, '')) : null;
+  if (m) {
+    vectorResults[vectorsKey] = {
+      passed: Number(m[1]),
+      failed: Number(m[2]),
+      at: new Date().toISOString(),
+    };
+    mkdirSync(`${root}.test-results`, { recursive: true });
+    writeFileSync(
+      `${root}.test-results/vectors.json`,
+      JSON.stringify(vectorResults, null, 2) + '\n',
+    );
+  }
   const seconds = ((Date.now() - started) / 1000).toFixed(1);
   results.push([
     name,

@@ -16,18 +16,51 @@ function devWithoutCsp(): Plugin {
   };
 }
 
+/** The last test run's vector counts per implementation; numbers only, anything else dropped. */
+function lastRuns(file: string): Record<string, { passed: number; failed: number; at: string }> {
+  const runs: Record<string, { passed: number; failed: number; at: string }> = {};
+  try {
+    const raw = JSON.parse(readFileSync(file, 'utf8')) as Record<string, unknown>;
+    for (const key of ['typescript', 'glsl', 'c', 'rust', 'python']) {
+      const r = raw[key] as { passed?: unknown; failed?: unknown; at?: unknown } | undefined;
+      if (
+        r &&
+        Number.isInteger(r.passed) &&
+        Number.isInteger(r.failed) &&
+        typeof r.at === 'string'
+      ) {
+        runs[key] = {
+          passed: r.passed as number,
+          failed: r.failed as number,
+          at: r.at.slice(0, 10),
+        };
+      }
+    }
+  } catch {
+    // no test run before this build: the page says so
+  }
+  return runs;
+}
+
 // `virtual:vector-stats`: how many shared test vectors there are, counted at build time (the
 // Code section says it without shipping the 280 KB file).
 function vectorStats(): Plugin {
   const id = 'virtual:vector-stats';
   const file = fileURLToPath(new URL('../vectors/rayhit-vectors.json', import.meta.url));
+  // Written by `npm test` (scripts/test.mjs): each implementation's last vector run.
+  const results = fileURLToPath(new URL('../.test-results/vectors.json', import.meta.url));
   return {
     name: 'rayhit-vector-stats',
     resolveId: (source) => (source === id ? '\0' + id : null),
     load(resolved) {
       if (resolved !== '\0' + id) return null;
       this.addWatchFile(file);
-      let stats: { cases: number; sphere: number; plane: number } | null;
+      let stats: {
+        cases: number;
+        sphere: number;
+        plane: number;
+        runs: Record<string, { passed: number; failed: number; at: string }>;
+      } | null;
       try {
         const cases = (JSON.parse(readFileSync(file, 'utf8')) as { cases: { primitive: string }[] })
           .cases;
@@ -35,6 +68,7 @@ function vectorStats(): Plugin {
           cases: cases.length,
           sphere: cases.filter((c) => c.primitive === 'sphere').length,
           plane: cases.filter((c) => c.primitive === 'plane').length,
+          runs: lastRuns(results),
         };
       } catch {
         stats = null;

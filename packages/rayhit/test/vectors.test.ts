@@ -2,7 +2,7 @@
 // the float32 paths against `expected32`. Also: the JSON conforms to vectors/schema.json, the
 // line form carries the same cases, and the checked-in files equal a fresh generation.
 import { readFileSync } from 'node:fs';
-import { describe, expect, it } from 'vitest';
+import { afterAll, describe, expect, it } from 'vitest';
 import {
   intersectRayPlane,
   intersectRayPlaneF32,
@@ -76,7 +76,12 @@ const runners: { name: string; precision: 'f64' | 'f32'; cases: VectorCase[]; ru
   },
 ];
 
+// Counted as the cases run, printed once for `npm test` (the page's Code section shows it).
+const tally = { passed: 0, failed: 0 };
+
 describe('shared vectors', () => {
+  afterAll(() => console.log(`vectors: ${tally.passed} passed, ${tally.failed} failed`));
+
   it('has a case for every primitive and about 150–400 in all', () => {
     expect(spheres.length).toBeGreaterThan(50);
     expect(planes.length).toBeGreaterThan(50);
@@ -89,6 +94,7 @@ describe('shared vectors', () => {
       it.each(r.cases.map((c) => [c.id, c] as const))('%s', (_id, c) => {
         const got = r.run(c);
         const why = judge(c, got, r.precision);
+        tally[why === null ? 'passed' : 'failed']++;
         expect(why, `${c.id}: ${c.comment}`).toBeNull();
       });
     });

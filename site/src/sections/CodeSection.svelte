@@ -22,6 +22,23 @@
     { query: '?raw', import: 'default' },
   ) as Record<string, Loader>;
 
+  // Tab ids → keys of the last test run's results (written by `npm test`, read at build time).
+  const RUN_KEYS: Record<string, 'typescript' | 'glsl' | 'c' | 'rust' | 'python'> = {
+    ts: 'typescript',
+    glsl: 'glsl',
+    c: 'c',
+    rust: 'rust',
+    python: 'python',
+  };
+
+  function runLine(id: string | undefined): string {
+    const key = id ? RUN_KEYS[id] : undefined;
+    const run = key ? vectorStats?.runs[key] : undefined;
+    if (!run) return 'Vector run: no `npm test` ran before this build, so no count is shown.';
+    const verdict = run.failed === 0 ? 'all passed' : `${run.failed} failed`;
+    return `Vector run before this build (${run.at}): ${run.passed} checks passed, ${verdict}.`;
+  }
+
   interface Tab {
     id: string;
     name: string;
@@ -179,6 +196,7 @@
         <button type="button" class="copy" onclick={copy} disabled={code === ''}>Copy</button>
         <span class="status" aria-live="polite">{status}</span>
       </div>
+      <p class="run">{runLine(tab?.id)}</p>
       <!-- svelte-ignore a11y_no_noninteractive_tabindex -->
       <pre tabindex="0" aria-label="Source of {file?.path}"><code>{@render render(tokens)}</code
         ></pre>
@@ -187,6 +205,11 @@
 </section>
 
 <style>
+  .run {
+    margin: 0.4rem 0;
+    font-size: 0.9rem;
+    color: var(--muted, inherit);
+  }
   .tabs {
     display: flex;
     flex-wrap: wrap;
