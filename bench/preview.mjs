@@ -146,7 +146,8 @@ async function main() {
     for (const workers of [1, 2]) {
       const runs = [];
       const coarse = [];
-      for (let i = 0; i < CPU_RUNS; i++) {
+      // Run 0 starts the workers (fetch, parse, cold JIT); the median is of the warm runs.
+      for (let i = 0; i <= CPU_RUNS; i++) {
         const r = await page.evaluate(
           async ({ sel, workers }) => {
             const res = await document.querySelector(sel).rayhitProbe.renderCpu(workers);
@@ -158,9 +159,10 @@ async function main() {
         coarse.push(r.coarseMs);
       }
       rows.push([
-        `CPU fallback, ${workers} worker${workers === 1 ? '' : 's'}, median of ${CPU_RUNS}`,
+        `CPU fallback, ${workers} worker${workers === 1 ? '' : 's'}, median of ${CPU_RUNS} warm runs`,
         '640×360',
-        `${median(runs).toFixed(0)} ms full frame (coarse pass at ${median(coarse).toFixed(0)} ms)`,
+        `${median(runs.slice(1)).toFixed(0)} ms full frame (coarse pass ${median(coarse.slice(1)).toFixed(0)} ms; ` +
+          `first run with worker start ${runs[0].toFixed(0)} ms)`,
         'cpu',
       ]);
     }

@@ -84,6 +84,8 @@
   let lastCpu: CpuImage | null = null;
   let lastCpuFrame: Frame | null = null;
   let cpuWaiters: ((img: CpuImage) => void)[] = [];
+  /** CPU renderers the probe's renderCpu keeps, by worker count (disposed with the view). */
+  const benchRenderers: Partial<Record<number, CpuRenderer>> = {};
   /** The CPU passes drawn so far, in order (the tests check coarse comes first). */
   const cpuPasses: ('coarse' | 'full')[] = [];
 
@@ -345,21 +347,16 @@
     },
     renderCpu: (n) =>
       new Promise((resolve, reject) => {
-        const r = new CpuRenderer(n);
+        // One renderer per worker count, kept: the first call includes starting the workers.
+        const r = (benchRenderers[n] ??= new CpuRenderer(n));
         let coarse = NaN;
         r.render(
           frame,
           (img, pass, ms) => {
             if (pass === 'coarse') coarse = ms;
-            else {
-              r.dispose();
-              resolve({ ms, coarseMs: coarse, image: img });
-            }
+            else resolve({ ms, coarseMs: coarse, image: img });
           },
-          (m) => {
-            r.dispose();
-            reject(new Error(m));
-          },
+          (m) => reject(new Error(m)),
         );
       }),
   };
@@ -393,6 +390,7 @@
       glCanvas.removeEventListener('webglcontextrestored', onRestored);
       gpu?.dispose();
       cpu?.dispose();
+      for (const r of Object.values(benchRenderers)) r?.dispose();
     };
   });
 

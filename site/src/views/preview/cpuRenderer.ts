@@ -1,13 +1,17 @@
 // The CPU fallback's scheduler: a pool of module workers (CSP-safe: a same-origin script, no
 // blob or eval) that render the image progressively — a coarse pass (one ray per 8×8 block)
 // first, then the full image in bands — and drop the work of a frame as soon as a newer one
-// is requested. Bands are handed out one at a time, so a stale frame costs at most one band.
+// is requested. Each worker has at most two bands in hand (one running, one queued, so it
+// never waits for the main thread between bands), so a stale frame costs at most two bands.
 import type { Band } from './cpu';
 import type { Frame } from './frame';
 import type { BandTask } from './worker';
 
 export const COARSE_STEP = 8;
-const BAND_ROWS = 32;
+/** Bands per worker in the full pass: few round trips, yet a stale frame is dropped soon. */
+const BANDS_PER_WORKER = 4;
+const MIN_BAND_ROWS = 16;
+const IN_FLIGHT_PER_WORKER = 2;
 
 /** A whole image, GL row order (row 0 at the bottom). */
 export interface CpuImage {
@@ -45,8 +49,9 @@ function tasksFor(height: number, workers: number): { y0: number; y1: number; st
       step: COARSE_STEP,
     });
   }
-  for (let y = 0; y < height; y += BAND_ROWS) {
-    tasks.push({ y0: y, y1: Math.min(height, y + BAND_ROWS), step: 1 });
+  const rows = Math.max(MIN_BAND_ROWS, Math.ceil(height / (workers * BANDS_PER_WORKER)));
+  for (let y = 0; y < height; y += rows) {
+    tasks.push({ y0: y, y1: Math.min(height, y + rows), step: 1 });
   }
   return tasks;
 }
@@ -54,7 +59,8 @@ function tasksFor(height: number, workers: number): { y0: number; y1: number; st
 export class CpuRenderer {
   readonly workers: number;
   #pool: Worker[] = [];
-  #idle: Worker[] = [];
+  /** Tasks each worker has been given and not yet returned. */
+  #inFlight = new Map<Worker, number>();
   #job: Job | null = null;
   #nextId = 1;
 
@@ -72,7 +78,7 @@ export class CpuRenderer {
         this.#job?.onError(`CPU worker failed: ${e.message}`);
       };
       this.#pool.push(w);
-      this.#idle.push(w);
+      this.#inFlight.set(w, 0);
     }
   }
 
@@ -114,24 +120,29 @@ export class CpuRenderer {
     this.#job = null;
     for (const w of this.#pool) w.terminate();
     this.#pool = [];
-    this.#idle = [];
+    this.#inFlight.clear();
   }
 
   #dispatch(): void {
     const job = this.#job;
     if (!job) return;
-    while (this.#idle.length > 0 && job.queue.length > 0) {
-      // The coarse pass must finish before full bands start, so the first image is complete.
-      if (job.coarseLeft > 0 && job.queue[0]?.step === 1) break;
-      const w = this.#idle.pop() as Worker;
-      const task = job.queue.shift() as { y0: number; y1: number; step: number };
-      const msg: BandTask = { job: job.id, frame: job.frame, ...task };
-      w.postMessage(msg);
+    for (let round = 0; round < IN_FLIGHT_PER_WORKER; round++) {
+      for (const w of this.#pool) {
+        if (job.queue.length === 0) return;
+        // The coarse pass must finish before full bands start, so the first image is complete.
+        if (job.coarseLeft > 0 && job.queue[0]?.step === 1) return;
+        const n = this.#inFlight.get(w) ?? 0;
+        if (n > round) continue;
+        const task = job.queue.shift() as { y0: number; y1: number; step: number };
+        const msg: BandTask = { job: job.id, frame: job.frame, ...task };
+        this.#inFlight.set(w, n + 1);
+        w.postMessage(msg);
+      }
     }
   }
 
   #done(w: Worker, data: { job: number; band?: Band; error?: string }): void {
-    this.#idle.push(w);
+    this.#inFlight.set(w, Math.max(0, (this.#inFlight.get(w) ?? 1) - 1));
     const job = this.#job;
     if (!job || data.job !== job.id) {
       this.#dispatch();

@@ -24,7 +24,10 @@ export interface PreviewProbe {
   pick(col: number, row: number): void;
   /** GPU path only: draws n frames, each waited for; returns the total milliseconds. */
   renderGpuFrames(n: number): number;
-  /** Renders the current frame on the CPU with n workers; resolves with the full-frame time. */
+  /**
+   * Renders the current frame on the CPU with n workers (kept for later calls, so only the
+   * first includes starting them); resolves with the full-frame time.
+   */
   renderCpu(n: number): Promise<{ ms: number; coarseMs: number; image: CpuImage }>;
 }
 
