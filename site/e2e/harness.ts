@@ -207,24 +207,50 @@ export async function openPage(
   return { context, page, problems, close: () => context.close() };
 }
 
+// What the page still lacks before it counts as up ('' when ready), so a timeout says what
+// never came. A string, so no bundler helper ends up inside the page's copy of it.
+const MISSING = `(webgl) => {
+  const out = [];
+  for (const id of ['ray', 'plane', 'transform', 'sphere', 'geometric']) {
+    if (!document.querySelector('#' + id + ' .steps .katex')) out.push('#' + id + ' has no typeset derivation');
+  }
+  if (document.querySelectorAll('#precision tbody tr').length === 0) out.push('the precision table is empty');
+  const first = document.querySelector('#ray .view3d');
+  if (first && first.getBoundingClientRect().top < innerHeight) {
+    const view = first.querySelector('.scene3d');
+    if (!view || !view.querySelector(webgl ? '.overlay .label-handle' : '.notice'))
+      out.push('the first 3D view has not drawn');
+  }
+  return out.join('; ');
+}`;
+
 /**
  * Waits until the page is up: every derivation typeset, the precision table filled, and (with
  * WebGL) the first 3D view drawn. Later views load when scrolled near (see page.ts showView).
  */
 export async function waitForReady(page: Page, opts: { webgl?: boolean } = {}): Promise<void> {
-  await page.waitForFunction(
-    (webgl: boolean) => {
-      for (const id of ['ray', 'plane', 'transform', 'sphere', 'geometric']) {
-        if (!document.querySelector(`#${id} .steps .katex`)) return false;
-      }
-      if (document.querySelectorAll('#precision tbody tr').length === 0) return false;
-      const first = document.querySelector('#ray .view3d');
-      if (!first || first.getBoundingClientRect().top > innerHeight) return true;
-      const view = first.querySelector('.scene3d');
-      return !!view && !!view.querySelector(webgl ? '.overlay .label-handle' : '.notice');
-    },
-    opts.webgl !== false,
-    { timeout: 60_000, polling: 100 },
+  // Polled from here: waitForFunction would compile the string in the page, which the CSP forbids.
+  const expr = `(${MISSING})(${opts.webgl !== false})`;
+  const deadline = Date.now() + 60_000;
+  let what: unknown = 'not checked';
+  while (Date.now() < deadline) {
+    // A page whose main thread is stuck never answers: race each look against the clock.
+    what = await Promise.race([
+      page.evaluate(expr).catch((e: unknown) => `the page did not answer (${String(e)})`),
+      new Promise((resolve) =>
+        setTimeout(() => resolve('the page did not answer in 15 s'), 15_000),
+      ),
+    ]);
+    if (what === '') return;
+    await new Promise((resolve) => setTimeout(resolve, 200));
+  }
+  throw new Error(`the page at ${page.url()} never got ready in 60 s: ${String(what)}`);
+}
+
+/** TeX lines KaTeX refused (the page then shows their source as plain text). */
+export async function texErrors(page: Page): Promise<string[]> {
+  return page.$$eval('.tex-error', (els) =>
+    els.map((e) => `#${e.closest('section')?.id}: ${(e.textContent ?? '').slice(0, 300)}`),
   );
 }
 

@@ -1,0 +1,123 @@
+// A whole reading of the page — every section scrolled into view (so every lazy part loads),
+// every preset clicked, every code tab opened — logs no console error, throws nothing, asks no
+// other origin for anything, and violates nothing in its Content-Security-Policy. The recorder
+// itself is proven able to see a violation.
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import type { Browser } from 'playwright-core';
+import { PRESETS } from '../src/state/presets';
+import {
+  allProblems,
+  cspViolations,
+  launchBrowser,
+  openPage,
+  settle,
+  startServer,
+  type Server,
+} from './harness';
+import { showView } from './page';
+
+let server: Server;
+let browser: Browser;
+
+beforeAll(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+describe('a full reading of the page', () => {
+  test('has zero console errors, uncaught errors, foreign requests and CSP violations', async () => {
+    const o = await openPage(browser, server);
+    const { page, problems } = o;
+    try {
+      const sections = await page.$$eval('main section[id]', (els) => els.map((e) => e.id));
+      expect(sections.length).toBeGreaterThanOrEqual(9);
+      for (const id of sections) {
+        await page.locator(`#${id}`).scrollIntoViewIfNeeded();
+        if (await page.locator(`#${id} .view3d`).count()) await showView(page, id as 'ray');
+        await settle(page);
+      }
+      for (const p of PRESETS) {
+        await page.locator(`#${p.section} button[data-preset="${p.id}"]`).click();
+        await settle(page);
+      }
+      const tabs = page.locator('#code [role="tab"]');
+      for (let i = 0; i < (await tabs.count()); i++) {
+        await tabs.nth(i).click();
+        await settle(page);
+      }
+      await page.waitForTimeout(1500); // let lazy chunks, workers and the oracle finish
+      expect(await cspViolations(page)).toEqual([]);
+      expect(allProblems(problems)).toEqual([]);
+    } finally {
+      await o.close();
+    }
+  });
+
+  test('declares a CSP without unsafe-inline or unsafe-eval, and every asset is local', async () => {
+    const o = await openPage(browser, server);
+    try {
+      const csp = await o.page.$eval('meta[http-equiv="Content-Security-Policy"]', (m) =>
+        m.getAttribute('content'),
+      );
+      expect(csp).toMatch(/default-src 'self'/);
+      expect(csp).toMatch(/script-src 'self'(;|$)/);
+      expect(csp).not.toMatch(/unsafe-inline|unsafe-eval|\*|https?:/);
+      const urls = await o.page.evaluate(() =>
+        performance.getEntriesByType('resource').map((e) => e.name),
+      );
+      expect(urls.length).toBeGreaterThan(0);
+      expect(urls.filter((u) => !u.startsWith(`${location.origin}/`))).toEqual([]);
+    } finally {
+      await o.close();
+    }
+  });
+});
+
+describe('the recorder', () => {
+  test('sees an inline script, eval, an inline style and a foreign fetch being refused', async () => {
+    const o = await openPage(browser, server);
+    try {
+      const outcome = await o.page.evaluate(async () => {
+        const s = document.createElement('script');
+        s.textContent = 'window.__inlineRan = true';
+        document.body.appendChild(s);
+        let evalRan = false;
+        try {
+          evalRan = (0, eval)('true') === true;
+        } catch {
+          /* refused, as it must be */
+        }
+        const d = document.createElement('div');
+        d.setAttribute('style', 'color: red');
+        document.body.appendChild(d);
+        let fetched = false;
+        try {
+          await fetch('http://example.com/');
+          fetched = true;
+        } catch {
+          /* refused, as it must be */
+        }
+        await new Promise((r) => setTimeout(r, 300));
+        return {
+          inlineRan: (window as unknown as { __inlineRan?: boolean }).__inlineRan === true,
+          evalRan,
+          fetched,
+        };
+      });
+      expect(outcome).toEqual({ inlineRan: false, evalRan: false, fetched: false });
+      const seen = await cspViolations(o.page);
+      expect(seen.some((v) => v.startsWith('script-src'))).toBe(true);
+      expect(seen.some((v) => v.includes('eval'))).toBe(true);
+      expect(seen.some((v) => v.startsWith('style-src'))).toBe(true);
+      expect(seen.some((v) => v.startsWith('connect-src'))).toBe(true);
+      expect(o.problems.cspViolations.length).toBeGreaterThanOrEqual(4);
+    } finally {
+      await o.close();
+    }
+  });
+});
