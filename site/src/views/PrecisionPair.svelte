@@ -302,7 +302,7 @@
           ? 'The WebGL context was lost; waiting for it to come back…'
           : 'Starting…'}
     A pixel is wrong when its hit or miss differs from the library’s float64 answer for the same ray,
-    or its t is more than {T_TOLERANCE_RADII} radius off. The RTG form stays exact until the closest point
+    or its t is more than {T_TOLERANCE_RADII} radius off. The RTG form stays right until the closest point
     itself rounds away: float32 keeps about 7 digits of |L|, so past roughly 10⁶ radii it frays too —
     use float64 there, or move the origin.
   </p>
