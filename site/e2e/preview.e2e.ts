@@ -13,7 +13,12 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { AxeBuilder } from '@axe-core/playwright';
 import type { Browser, Page } from 'playwright-core';
-import { intersectRayPlane, intersectRaySphere } from 'rayhit';
+import {
+  intersectRayPlane,
+  intersectRaySphere,
+  intersectRayTransformedSphere,
+  mat4Compose,
+} from 'rayhit';
 import {
   allProblems,
   launchBrowser,
@@ -245,6 +250,29 @@ describe('pixel → ray', () => {
     expect(k).toEqual({ ...k, col, row });
     await checkPicked(page, null, kinds);
     expect([...kinds].sort()).toEqual([0, 1, 2]);
+    // The ellipsoid (the unit sphere under M): the shader's depth is the library's t for the
+    // transformed sphere.
+    await page.locator('#pixels').getByLabel('the ellipsoid: unit sphere under M').check();
+    await settle(page);
+    const ekinds = new Set<number>();
+    for (const [fx, fy] of [
+      [0.5, 0.5],
+      [0.35, 0.55],
+      [0.5, 0.9],
+    ] as const) {
+      const box = await frame.boundingBox();
+      if (!box) throw new Error('no preview box');
+      const x = Math.round(box.x + fx * box.width);
+      const y = Math.round(box.y + fy * box.height);
+      await page.mouse.click(x, y);
+      await checkPicked(
+        page,
+        { x: x - box.x, y: y - box.y, w: box.width, h: box.height },
+        ekinds,
+        true,
+      );
+    }
+    expect(ekinds.has(2)).toBe(true);
     expect(allProblems(problems)).toEqual([]);
   });
 });
@@ -269,6 +297,7 @@ async function checkPicked(
   page: Page,
   at: { x: number; y: number; w: number; h: number } | null,
   kinds: Set<number>,
+  ellipsoid = false,
 ): Promise<void> {
   const info = await page.evaluate(async (sel) => {
     type R = {
@@ -317,7 +346,14 @@ async function checkPicked(
     expect(Math.abs(info.marker!.x - at.x)).toBeLessThanOrEqual(1.5);
     expect(Math.abs(info.marker!.y - at.y)).toBeLessThanOrEqual(1.5);
   }
-  const s = intersectRaySphere(scene.ray, scene.sphere);
+  const tr = scene.transform;
+  const s = ellipsoid
+    ? intersectRayTransformedSphere(
+        scene.ray,
+        { center: { x: 0, y: 0, z: 0 }, radius: 1 },
+        mat4Compose(tr.translate, tr.rotate, tr.scale),
+      )
+    : intersectRaySphere(scene.ray, scene.sphere);
   const pl = intersectRayPlane(scene.ray, scene.plane);
   const lib =
     s.hit && (!pl.hit || s.t <= pl.t)
