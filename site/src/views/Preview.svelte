@@ -40,7 +40,8 @@
     maxDpr?: number;
     /** Cap on the image's pixel count (the DPR is lowered to fit): bounded cost on big screens. */
     maxPixels?: number;
-    /** Web Workers for the CPU path. */
+    /** Web Workers for the CPU path; by default 2, or 1 where there are only 2 cores (the page
+     * itself needs one). */
     workers?: number;
     /** Accessible name of the image. */
     label?: string;
@@ -53,7 +54,7 @@
     camera,
     maxDpr = 2,
     maxPixels = 1_500_000,
-    workers = 2,
+    workers = typeof navigator !== 'undefined' && (navigator.hardwareConcurrency || 2) <= 2 ? 1 : 2,
     label = 'Ray-traced preview of the scene',
   }: Props = $props();
 
