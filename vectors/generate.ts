@@ -18,8 +18,7 @@ import {
   analyzeSphere,
   solvePlane,
   solveSphere,
-  roundDy,
-  mul,
+  float32Safe,
   type Analysis,
   type PlaneInput,
   type PlaneSolution,
@@ -185,32 +184,6 @@ function resultJson(r: Result, intermediate?: Record<string, number | undefined>
 
 const ZERO_TOL = { t: 0, point: 0, normal: 0 };
 
-/** Domain a plain float32 kernel (no rescaling) can be held to: every nonzero product normal. */
-function f32Safe(
-  inputs: readonly number[],
-  sol: SphereSolution | PlaneSolution,
-  kind: 'sphere' | 'plane',
-): boolean {
-  // Inputs float32 flushes or barely holds: nonzero finite |x| outside [2^-60, 2^60].
-  const outside = (x: number): boolean =>
-    Number.isFinite(x) && x !== 0 && (Math.abs(x) < 2 ** -60 || Math.abs(x) > 2 ** 60);
-  if (inputs.some(outside)) return false;
-  if (!sol.valid) return true;
-  const lo = 2 ** -100;
-  const hi = 2 ** 100;
-  const inRange = (v: number): boolean => v === 0 || (Math.abs(v) >= lo && Math.abs(v) <= hi);
-  if (kind === 'sphere') {
-    const s = sol as SphereSolution;
-    const x = s.exact!;
-    const r = roundDy(x.r);
-    const q = [x.a, x.halfB, x.c, mul(x.r, x.r), mul(x.a, mul(x.r, x.r))].map((v) => roundDy(v));
-    return [...q, s.scale! ** 2, s.dirLength! ** 2 * s.scale! ** 2, r].every(inRange);
-  }
-  const p = sol as PlaneSolution;
-  const im = p.intermediate!;
-  return [im.denom, im.numer, p.scale! * p.dirLength!].every(inRange);
-}
-
 interface Built {
   readonly json: { [k: string]: Json };
   readonly line: string;
@@ -247,7 +220,7 @@ function expectationBlocks(
     sol32.intermediate as unknown as Record<string, number | undefined>,
   );
   let alt32 = an32?.alternative;
-  if (!f32Safe(inputs, sol32, kind)) {
+  if (!float32Safe(inputs, sol32)) {
     // Products leave float32's normal range: a float32 kernel may answer invalid-input.
     flags.add('f32-unsafe');
     if (sol32.result.reason !== 'invalid-input') alt32 = { hit: false, reason: 'invalid-input' };

@@ -790,6 +790,33 @@ export function planeTolerance(sol: PlaneSolution): Tolerance {
   return { t: tolT, point, normal: 8 * u, along };
 }
 
+/**
+ * Whether a plain float32 kernel (no rescaling) can be held to a scene: every nonzero finite
+ * input magnitude in [2^-60, 2^60] (`inputs`: the scene's numbers before rounding to float32)
+ * and, on the float32-rounded scene `sol`, the products a, b', c, r², a·r², |L|², |D|²·|L|²
+ * in [2^-100, 2^100]. Outside, such a kernel may fairly answer invalid-input.
+ */
+export function float32Safe(
+  inputs: readonly number[],
+  sol: SphereSolution | PlaneSolution,
+): boolean {
+  const outside = (x: number): boolean =>
+    Number.isFinite(x) && x !== 0 && (Math.abs(x) < 2 ** -60 || Math.abs(x) > 2 ** 60);
+  if (inputs.some(outside)) return false;
+  if (!sol.valid) return true;
+  const inRange = (v: number): boolean =>
+    v === 0 || (Math.abs(v) >= 2 ** -100 && Math.abs(v) <= 2 ** 100);
+  if ('rho' in sol) {
+    const x = sol.exact!;
+    const q = [x.a, x.halfB, x.c, mul(x.r, x.r), mul(x.a, mul(x.r, x.r))].map((v) => roundDy(v));
+    const S = sol.scale!;
+    return [...q, S ** 2, sol.dirLength! ** 2 * S ** 2, roundDy(x.r)].every(inRange);
+  }
+  const p = sol as PlaneSolution;
+  const im = p.intermediate!;
+  return [im.denom, im.numer, p.scale! * p.dirLength!].every(inRange);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Ambiguity: where rounding may honestly decide either way
 

@@ -2,8 +2,8 @@
 // habit: a fixture is named after the bug it caught). Each is judged by the exact oracle with
 // the same allowances as the property tests.
 import { describe, expect, it } from 'vitest';
-import { intersectRayPlane, intersectRaySphere } from '../src/index.js';
-import type { PlaneInput, SphereInput } from '../../../vectors/oracle.js';
+import { intersectRayPlane, intersectRaySphere, intersectRaySphereF32 } from '../src/index.js';
+import { F32, F64, type PlaneInput, type SphereInput } from '../../../vectors/oracle.js';
 import { inDomain } from './support/families.js';
 import { answerOf, judgePlane, judgeSphere, planeArgs, sphereArgs } from './support/judge.js';
 
@@ -11,6 +11,8 @@ interface Regression<T> {
   /** what went wrong, and where it was found */
   readonly name: string;
   readonly input: T;
+  /** the float32 path (intersectRaySphereF32) against the float32 oracle */
+  readonly f32?: boolean;
 }
 
 const R = { tMin: 0, tMax: Infinity };
@@ -181,6 +183,28 @@ const SPHERES: Regression<SphereInput>[] = [
     },
   },
   {
+    name: 'float32: unit-ish sphere 1.4e6 away (far family), a hit with a NaN normal',
+    input: {
+      origin: [-618765.2812500001, -1046731.1839762318, 1039673.6003496135],
+      direction: [0.3863970631595066, 0.65407928076307, -0.6502903997893353],
+      center: [-1000, -1000, 0],
+      radius: 0.22993764632719796,
+      ...R,
+    },
+    f32: true,
+  },
+  {
+    name: 'float32: sphere 2.8e8 away (grazing family), a hit with a NaN normal',
+    input: {
+      origin: [35100567.19127895, 230674824.2519331, -159501912],
+      direction: [-0.12418981902308518, -0.8161519418416125, 0.5643340293471396],
+      center: [-100, -100, -100],
+      radius: 2.341938939123238,
+      ...R,
+    },
+    f32: true,
+  },
+  {
     name: '|D| at the edge of overflow (1.8e308): the bound must not divide by an infinite |D| (oracle fix)',
     input: {
       origin: [0, 0, 0],
@@ -202,10 +226,11 @@ describe('regressions: intersectRayPlane', () => {
 });
 
 describe('regressions: intersectRaySphere', () => {
-  it.each(SPHERES.map((r) => [r.name, r.input] as const))('%s', (_name, input) => {
-    const got = answerOf(intersectRaySphere(...sphereArgs(input)));
+  it.each(SPHERES.map((r) => [r.name, r] as const))('%s', (_name, { input, f32 }) => {
+    const run = f32 ? intersectRaySphereF32 : intersectRaySphere;
+    const got = answerOf(run(...sphereArgs(input)));
     if (got.reason === 'invalid-input' && !inDomain(flat(input))) return;
-    const { verdict, solution } = judgeSphere(input, got);
+    const { verdict, solution } = judgeSphere(input, got, f32 ? F32 : F64);
     expect(verdict.why, `oracle: ${JSON.stringify(solution.result)}`).toBeNull();
   });
 });

@@ -5,19 +5,15 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { sphereVariant, type SphereVariantName } from '../src/index.js';
 import { F32, F64, type Format, type SphereInput, type V3 } from '../../../vectors/oracle.js';
-import { SEED } from './support/families.js';
+import { SEED, uniform } from './support/families.js';
 import { judgeSphere, sphereArgs, type Answer } from './support/judge.js';
 
 console.log(`textbook-fails.test: fast-check seed ${SEED} (replay with RAYHIT_SEED=${SEED})`);
 
 const N = 4000;
 
-/** Uniform doubles in [-m, m] (no bias towards 0 and round values, which are exact cases). */
-const uniform = (m: number) =>
-  fc.noBias(fc.integer({ min: -(2 ** 30), max: 2 ** 30 })).map((i) => (i / 2 ** 30) * m);
-
 const unit = fc
-  .tuple(uniform(1), uniform(1), uniform(1))
+  .tuple(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1))
   .filter(([x, y, z]) => x * x + y * y + z * z > 0.01)
   .map(([x, y, z]): V3 => {
     const l = Math.sqrt(x * x + y * y + z * z);
@@ -30,8 +26,8 @@ const clearHitAt = (ratio: number) =>
     .record({
       w: unit,
       s: unit,
-      f: uniform(0.9).map(Math.abs),
-      c: fc.tuple(uniform(ratio), uniform(ratio), uniform(ratio)),
+      f: uniform(0, 0.9),
+      c: fc.tuple(uniform(-ratio, ratio), uniform(-ratio, ratio), uniform(-ratio, ratio)),
     })
     .filter(({ w, s }) => Math.abs(w[0] * s[0] + w[1] * s[1] + w[2] * s[2]) < 0.99)
     .map(({ w, s, f, c }): SphereInput => {
@@ -45,7 +41,7 @@ const clearHitAt = (ratio: number) =>
     });
 
 const inside = fc
-  .record({ c: unit, u: unit, k: uniform(0.95).map(Math.abs), d: unit })
+  .record({ c: unit, u: unit, k: uniform(0, 0.95), d: unit })
   .map(({ c, u, k, d }): SphereInput => ({
     origin: [c[0] * 10 + u[0] * 2 * k, c[1] * 10 + u[1] * 2 * k, c[2] * 10 + u[2] * 2 * k],
     direction: d,

@@ -27,7 +27,19 @@ const cross3 = (a: V3, b: V3): V3 => [
 ];
 const unit3 = (a: V3): V3 => scale3(a, 1 / Math.sqrt(dot3(a, a)));
 
-const coord = (m: number) => fc.double({ min: -m, max: m, noNaN: true, noDefaultInfinity: true });
+/**
+ * Uniform in [lo, hi] at 2^-40 resolution, unbiased. fc.double alone is spread evenly over the
+ * exponents (most of its values are below 1e-150), so typical scenes need this.
+ */
+export const uniform = (lo: number, hi: number) =>
+  fc.noBias(fc.integer({ min: 0, max: 2 ** 40 })).map((i) => lo + (hi - lo) * (i / 2 ** 40));
+
+/** Mostly uniform coordinates, with a fifth of fast-check's edge-seeking doubles mixed in. */
+const coord = (m: number) =>
+  fc.oneof(
+    { weight: 4, arbitrary: uniform(-m, m) },
+    { weight: 1, arbitrary: fc.double({ min: -m, max: m, noNaN: true, noDefaultInfinity: true }) },
+  );
 const vec = (m: number) => fc.tuple(coord(m), coord(m), coord(m)) as fc.Arbitrary<V3>;
 
 /** A unit vector (from a nonzero cube sample). */
@@ -44,9 +56,7 @@ function perpendicular(w: V3, s: V3): V3 {
 
 /** 10^k·m with k an integer in [lo, hi] and m in [1, 10): log-uniform magnitudes. */
 const magnitude = (lo: number, hi: number) =>
-  fc
-    .tuple(fc.integer({ min: lo, max: hi }), fc.double({ min: 1, max: 9.999, noNaN: true }))
-    .map(([k, m]) => m * pow10(k));
+  fc.tuple(fc.integer({ min: lo, max: hi }), uniform(1, 9.999)).map(([k, m]) => m * pow10(k));
 
 const range0: Pick<SphereInput, 'tMin' | 'tMax'> = { tMin: 0, tMax: Infinity };
 
@@ -64,19 +74,25 @@ const sphereRandom: fc.Arbitrary<SphereInput> = fc
     o: vec(100),
     d: vec(1).filter((v) => dot3(v, v) > 1e-6),
     c: vec(100),
-    r: fc.double({ min: 0.01, max: 60, noNaN: true }),
-    tMin: fc.oneof(fc.constant(0), fc.double({ min: -50, max: 50, noNaN: true })),
-    tMax: fc.oneof(fc.constant(Infinity), fc.double({ min: 0, max: 500, noNaN: true })),
+    r: fc.oneof(uniform(0.01, 60), magnitude(-2, 1)),
+    tMin: fc.oneof(fc.constant(0), uniform(-50, 50)),
+    tMax: fc.oneof(fc.constant(Infinity), uniform(0, 500)),
+    // Half the rays aim at a point within 1.2 r of the centre, so about half of them hit.
+    aim: fc.option(vec(1.2), { freq: 2 }),
   })
   .filter((s) => s.tMin <= s.tMax)
-  .map((s) => ({
-    origin: s.o,
-    direction: s.d,
-    center: s.c,
-    radius: s.r,
-    tMin: s.tMin,
-    tMax: s.tMax,
-  }));
+  .map((s) => {
+    const target = s.aim ? add3(s.c, scale3(s.aim, s.r)) : null;
+    const d = target ? sub3(target, s.o) : s.d;
+    return {
+      origin: s.o,
+      direction: dot3(d, d) > 0 ? d : s.d,
+      center: s.c,
+      radius: s.r,
+      tMin: s.tMin,
+      tMax: s.tMax,
+    };
+  });
 
 /** A line at h = r·f from the centre, starting `dist` back along a random direction. */
 function aimed(c: V3, r: number, dist: number, w: V3, s: V3, f: number, dScale = 1): SphereInput {
@@ -92,7 +108,7 @@ const sphereFar: fc.Arbitrary<SphereInput> = fc
     ratio: magnitude(2, 7), // distance / radius: 1e2 … 1e8
     w: unit,
     s: vec(1),
-    f: fc.double({ min: 0, max: 1.5, noNaN: true }),
+    f: uniform(0, 1.5),
   })
   .map(({ c, r, ratio, w, s, f }) => aimed(c, r, r * ratio, w, s, f));
 
@@ -101,7 +117,7 @@ const sphereInside: fc.Arbitrary<SphereInput> = fc
     c: vec(100),
     r: magnitude(-2, 2),
     u: unit,
-    k: fc.double({ min: 0, max: 0.999, noNaN: true }),
+    k: uniform(0, 0.999),
     d: vec(1).filter((v) => dot3(v, v) > 1e-6),
   })
   .map(({ c, r, u, k, d }) => ({
@@ -153,7 +169,7 @@ const sphereGrazing: fc.Arbitrary<SphereInput> = fc
     w: unit,
     s: vec(1),
     k: fc.integer({ min: 1, max: 16 }),
-    m: fc.double({ min: 1, max: 9.99, noNaN: true }),
+    m: uniform(1, 9.99),
     side: fc.constantFrom(-1, 1),
   })
   .map(({ c, r, ratio, w, s, k, m, side }) =>
@@ -324,8 +340,8 @@ const planeRandom: fc.Arbitrary<PlaneInput> = fc
     d: vec(1).filter((v) => dot3(v, v) > 1e-6),
     p: vec(100),
     n: vec(10).filter((v) => dot3(v, v) > 1e-6),
-    tMin: fc.oneof(fc.constant(0), fc.double({ min: -50, max: 50, noNaN: true })),
-    tMax: fc.oneof(fc.constant(Infinity), fc.double({ min: 0, max: 500, noNaN: true })),
+    tMin: fc.oneof(fc.constant(0), uniform(-50, 50)),
+    tMax: fc.oneof(fc.constant(Infinity), uniform(0, 500)),
   })
   .filter((s) => s.tMin <= s.tMax)
   .map((s) => ({
@@ -345,7 +361,7 @@ const planeNearParallel: fc.Arbitrary<PlaneInput> = fc
     n: unit,
     s: vec(1),
     k: fc.integer({ min: 1, max: 17 }),
-    m: fc.double({ min: -9.99, max: 9.99, noNaN: true }),
+    m: uniform(-9.99, 9.99),
     axis: fc.boolean(),
   })
   .map(({ o, p, n, s, k, m, axis }) => {

@@ -9,6 +9,7 @@ import {
   solvePlane,
   solveSphere,
   ulp,
+  unitRoundoff,
   type Analysis,
   type Format,
   type PlaneInput,
@@ -98,7 +99,8 @@ function verdict(
   if (got.normal) {
     const n = got.normal;
     const len = Math.hypot(n.x, n.y, n.z);
-    if (!(Math.abs(len - 1) <= 1e-12))
+    // A unit normal, to 64 units of roundoff of the format.
+    if (!(Math.abs(len - 1) <= 64 * unitRoundoff(sol.fmt)))
       return { why: `normal not unit: |N| = ${len}`, banded: false, errUlps: 0, ratio };
   }
   if (!Number.isFinite(ratio)) ratio = 0;
