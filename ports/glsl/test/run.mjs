@@ -298,7 +298,7 @@ async function main() {
     console.log('FAIL harness: the textbook variant passed every far-sphere case, so these tests cannot tell a wrong kernel');
     failed++;
   }
-  console.log(`${passed} passed, ${failed} failed`);
+  console.log(`vectors: ${passed} passed, ${failed} failed`);
   process.exitCode = failed === 0 ? 0 : 1;
 }
 
