@@ -120,6 +120,16 @@ const PLANES: Regression<PlaneInput>[] = [
     },
   },
   {
+    name: 'beyond the domain: |D| = 4.5e-308 and a subnormal normal, in-plane reported for a parallel ray 2 off the plane (seed 2026)',
+    input: {
+      origin: [0, 0, -2],
+      direction: [0, 0, 4.4501477170144023e-308],
+      point: [0, -5e-324, 0],
+      normal: [0, -5e-324, 0],
+      ...R,
+    },
+  },
+  {
     name: 'beyond the domain: subnormal n·D rounding to 0, t = 0 vs exact −1e-323 is within rounding',
     input: {
       origin: [0, 0, 0],
@@ -203,6 +213,38 @@ const SPHERES: Regression<SphereInput>[] = [
       ...R,
     },
     f32: true,
+  },
+  {
+    name: 'float32: unit sphere 9.4e6 away (far family, seed 2026), a hit with a NaN normal',
+    input: {
+      origin: [5018424.556415312, 6114773.75000314, 6115773.75000314],
+      direction: [-0.5019424556415312, -0.6115773750003141, -0.6115773750003141],
+      center: [-1000, -1000, 0],
+      radius: 1,
+      ...R,
+    },
+    f32: true,
+  },
+  {
+    name: 'float32: unit sphere 2.9e7 away (grazing family, seed 2026), a hit with a NaN normal',
+    input: {
+      origin: [-8410633.70921518, 8003120.849908325, 26372223],
+      direction: [0.29188321530819195, -0.27774765486741254, -0.915237908326029],
+      center: [-100, -100, -100],
+      radius: 1,
+      ...R,
+    },
+    f32: true,
+  },
+  {
+    name: 'beyond the domain: radius 1e-115 at 6.7e208 with |D| = 4.6e-100, a hit with a NaN normal (seed 2026)',
+    input: {
+      origin: [0, 0, 0],
+      direction: [0, 0, 4.572111864606412e-100],
+      center: [0, 0, 6.660915134015466e208],
+      radius: 1.01517673492626e-115,
+      ...R,
+    },
   },
   {
     name: '|D| at the edge of overflow (1.8e308): the bound must not divide by an infinite |D| (oracle fix)',
