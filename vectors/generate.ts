@@ -1244,6 +1244,32 @@ function sphereCases(): Built[] {
     }
     if (found < 2) throw new Error('generate: no textbook float32 failure found');
   }
+  // Found by the float32 property tests: far spheres where a float32 kernel returned a hit with
+  // a NaN normal (the normal of a hit must be a unit vector, even when the point is rounding).
+  S(
+    {
+      id: 'sphere/regression-float32-far-nan-normal-1',
+      comment:
+        'unit sphere 9.4e6 away: in float32 a hit (or a miss) is acceptable, a NaN normal is not',
+      flags: ['regression', 'far'],
+      want: 'hit',
+    },
+    [5018424.556415312, 6114773.75000314, 6115773.75000314],
+    [-0.5019424556415312, -0.6115773750003141, -0.6115773750003141],
+    [-1000, -1000, 0],
+    1,
+  );
+  S(
+    {
+      id: 'sphere/regression-float32-far-nan-normal-2',
+      comment: 'unit sphere 2.9e7 away, grazing in float32: a NaN normal is never acceptable',
+      flags: ['regression', 'far'],
+    },
+    [-8410633.70921518, 8003120.849908325, 26372223],
+    [0.29188321530819195, -0.27774765486741254, -0.915237908326029],
+    [-100, -100, -100],
+    1,
+  );
   S(
     {
       id: 'sphere/regression-fixed-tmin-0.001',
