@@ -57,7 +57,10 @@ export function intersectSphereBatch(
   checkBatch(rays, out, start, end);
   const { ox, oy, oz, dx, dy, dz } = rays;
   const { t, reason, nx, ny, nz } = out;
-  const c = sphere.center;
+  // Locals, not property loads: the kernel's stores into the solution inside the loop would
+  // otherwise make the optimiser reload the sphere's fields for every ray.
+  const { x: cx, y: cy, z: cz } = sphere.center;
+  const r = sphere.radius;
   const tMin = range?.tMin ?? 0;
   const tMax = range?.tMax ?? Infinity;
   const s = newSphereSolution();
@@ -70,10 +73,10 @@ export function intersectSphereBatch(
       dx[i] as number,
       dy[i] as number,
       dz[i] as number,
-      c.x,
-      c.y,
-      c.z,
-      sphere.radius,
+      cx,
+      cy,
+      cz,
+      r,
       tMin,
       tMax,
       s,
@@ -100,8 +103,8 @@ export function intersectPlaneBatch(
   checkBatch(rays, out, start, end);
   const { ox, oy, oz, dx, dy, dz } = rays;
   const { t, reason, nx, ny, nz } = out;
-  const p = plane.point;
-  const n = plane.normal;
+  const { x: px, y: py, z: pz } = plane.point; // locals: see intersectSphereBatch
+  const { x: nx0, y: ny0, z: nz0 } = plane.normal;
   const tMin = range?.tMin ?? 0;
   const tMax = range?.tMax ?? Infinity;
   const s = newPlaneSolution();
@@ -114,12 +117,12 @@ export function intersectPlaneBatch(
       dx[i] as number,
       dy[i] as number,
       dz[i] as number,
-      p.x,
-      p.y,
-      p.z,
-      n.x,
-      n.y,
-      n.z,
+      px,
+      py,
+      pz,
+      nx0,
+      ny0,
+      nz0,
       tMin,
       tMax,
       s,

@@ -86,21 +86,9 @@ export function intersectRaySphere(ray: Ray, sphere: Sphere, range?: Range): Int
     return miss(INVALID);
   }
   const s = newSphereSolution();
-  solveSphere(
-    o?.x,
-    o?.y,
-    o?.z,
-    d?.x,
-    d?.y,
-    d?.z,
-    c?.x,
-    c?.y,
-    c?.z,
-    sphere?.radius,
-    range?.tMin ?? 0,
-    range?.tMax ?? Infinity,
-    s,
-  );
+  const tMin = range?.tMin ?? 0;
+  const tMax = range?.tMax ?? Infinity;
+  solveSphere(o.x, o.y, o.z, d.x, d.y, d.z, c.x, c.y, c.z, sphere.radius, tMin, tMax, s);
   return sphereIntersection(ray, s);
 }
 

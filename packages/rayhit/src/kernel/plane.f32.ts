@@ -138,7 +138,10 @@ function solvePlaneCareful(
     lossy(mz, vz) ||
     (dx !== 0 && ex === 0) ||
     (dy !== 0 && ey === 0) ||
-    (dz !== 0 && ez === 0)
+    (dz !== 0 && ez === 0) ||
+    (wx !== 0 && vx === 0) ||
+    (wy !== 0 && vy === 0) ||
+    (wz !== 0 && vz === 0)
   ) {
     out.code = INVALID;
     out.t = out.nx = out.ny = out.nz = out.denom = out.numer = NaN;
@@ -196,13 +199,13 @@ function planeT(
   const numer = Math.fround(
     Math.fround(Math.fround(nx * wx) + Math.fround(ny * wy)) + Math.fround(nz * wz),
   );
-  const len = Math.fround(Math.sqrt(nn));
+  const invLen = Math.fround(1 / Math.fround(Math.sqrt(nn))); // one division, three products (see sphere.ts)
   out.denom = denom;
   out.numer = numer;
   out.sN = sN;
-  out.nx = Math.fround(nx / len);
-  out.ny = Math.fround(ny / len);
-  out.nz = Math.fround(nz / len);
+  out.nx = Math.fround(nx * invLen);
+  out.ny = Math.fround(ny * invLen);
+  out.nz = Math.fround(nz * invLen);
   out.t = NaN;
   if (denom === 0) {
     out.code = numer === 0 ? IN_PLANE : PARALLEL;

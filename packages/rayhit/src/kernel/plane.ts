@@ -133,7 +133,10 @@ function solvePlaneCareful(
     lossy(mz, vz) ||
     (dx !== 0 && ex === 0) ||
     (dy !== 0 && ey === 0) ||
-    (dz !== 0 && ez === 0)
+    (dz !== 0 && ez === 0) ||
+    (wx !== 0 && vx === 0) ||
+    (wy !== 0 && vy === 0) ||
+    (wz !== 0 && vz === 0)
   ) {
     out.code = INVALID;
     out.t = out.nx = out.ny = out.nz = out.denom = out.numer = NaN;
@@ -176,13 +179,13 @@ function planeT(
 ): void {
   const denom = nx * dx + ny * dy + nz * dz;
   const numer = nx * wx + ny * wy + nz * wz;
-  const len = Math.sqrt(nn);
+  const invLen = 1 / Math.sqrt(nn); // one division, three products (see sphere.ts)
   out.denom = denom;
   out.numer = numer;
   out.sN = sN;
-  out.nx = nx / len;
-  out.ny = ny / len;
-  out.nz = nz / len;
+  out.nx = nx * invLen;
+  out.ny = ny * invLen;
+  out.nz = nz * invLen;
   out.t = NaN;
   if (denom === 0) {
     out.code = numer === 0 ? IN_PLANE : PARALLEL;

@@ -2,8 +2,6 @@
 // module-level scratch object. Intermediate values are in the kernel's scaled units: the
 // kernel multiplies some inputs by exact powers of two (sD, sL, sN) to stay in range.
 
-import { REASON_CODE } from '../types.js';
-
 export interface SphereSolution {
   code: number; // REASON_CODE
   t: number; // the hit's t (NaN on a miss)
@@ -31,26 +29,35 @@ export interface PlaneSolution {
   sN: number; // n was multiplied by sN (t does not change)
 }
 
+// Constant literals (0 / 0 is folded to NaN by the parser) compile to one boilerplate copy,
+// which the optimiser can replace by registers when the object does not escape.
 export function newSphereSolution(): SphereSolution {
-  const s = REASON_CODE['invalid-input'];
   return {
-    code: s,
-    t: NaN,
-    nx: NaN,
-    ny: NaN,
-    nz: NaN,
-    a: NaN,
-    halfB: NaN,
-    c: NaN,
-    disc: NaN,
-    t0: NaN,
-    t1: NaN,
+    code: 6, // invalid-input
+    t: 0 / 0,
+    nx: 0 / 0,
+    ny: 0 / 0,
+    nz: 0 / 0,
+    a: 0 / 0,
+    halfB: 0 / 0,
+    c: 0 / 0,
+    disc: 0 / 0,
+    t0: 0 / 0,
+    t1: 0 / 0,
     sD: 1,
     sL: 1,
   };
 }
 
 export function newPlaneSolution(): PlaneSolution {
-  const s = REASON_CODE['invalid-input'];
-  return { code: s, t: NaN, nx: NaN, ny: NaN, nz: NaN, denom: NaN, numer: NaN, sN: 1 };
+  return {
+    code: 6, // invalid-input
+    t: 0 / 0,
+    nx: 0 / 0,
+    ny: 0 / 0,
+    nz: 0 / 0,
+    denom: 0 / 0,
+    numer: 0 / 0,
+    sN: 1,
+  };
 }

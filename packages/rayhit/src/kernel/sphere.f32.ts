@@ -74,47 +74,67 @@ export function solveSphereF32(
   out.sL = 1;
   if (!(disc >= 0)) {
     out.code = NO_REAL_ROOTS;
-    out.t = NaN;
-    out.t0 = NaN;
-    out.t1 = NaN;
+    out.t = out.t0 = out.t1 = out.nx = out.ny = out.nz = NaN;
     return;
   }
+  sphereRoots(fx, fy, fz, dx, dy, dz, a, halfB, c, disc, tMin, tMax, out);
+}
+/**
+ * The stable roots of a·t² + 2b'·t + c = 0 given Δ' ≥ 0, the one in range and its normal.
+ * A function of its own so that it and solveSphere each stay under V8's inlining limit (460
+ * bytes of bytecode): a batch loop then inlines the whole kernel and keeps the numbers unboxed.
+ */
+function sphereRoots(
+  fx: number, // f = L − (b'/a)·D
+  fy: number,
+  fz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  a: number,
+  halfB: number,
+  c: number,
+  disc: number,
+  tMin: number,
+  tMax: number,
+  out: SphereSolution,
+): void {
   const sqrtDisc = Math.fround(Math.sqrt(disc));
   const q = halfB >= 0 ? -Math.fround(halfB + sqrtDisc) : Math.fround(sqrtDisc - halfB);
-  let t0 = 0; // q = 0 only when b' = Δ' = 0: the double root is 0
-  let t1 = 0;
-  if (q !== 0) {
-    const qa = Math.fround(q / a);
-    const cq = Math.fround(c / q);
-    t0 = qa < cq ? qa : cq;
-    t1 = qa < cq ? cq : qa;
-  }
-  out.t0 = Math.fround(t0 + 0); // + 0 turns a −0 root (c = 0) into 0
-  out.t1 = Math.fround(t1 + 0);
-  let t;
-  if (t0 >= tMin && t0 <= tMax) {
-    t = t0;
-  } else if (t1 >= tMin && t1 <= tMax) {
-    t = t1;
-  } else {
+  const qa = Math.fround(q / a);
+  const cq = q === 0 ? qa : Math.fround(c / q); // q = 0 only when b' = Δ' = 0: the double root 0 = q/a
+  const t0 = Math.fround((qa < cq ? qa : cq) + 0); // + 0 turns a −0 root (c = 0) into 0
+  const t1 = Math.fround((qa < cq ? cq : qa) + 0);
+  out.t0 = t0;
+  out.t1 = t1;
+  const t = t0 >= tMin && t0 <= tMax ? t0 : t1;
+  if (!(t >= tMin && t <= tMax)) {
     out.code = t1 < tMin ? BEHIND : BEYOND;
-    out.t = NaN;
+    out.t = out.nx = out.ny = out.nz = NaN;
     return;
   }
-  // Outward normal from L + t·D (relative to C), never from P − C, which cancels far away;
-  // divided by its own length (not r) so that it is unit even where the point is inexact.
-  const px = Math.fround(lx + Math.fround(t * dx));
-  const py = Math.fround(ly + Math.fround(t * dy));
-  const pz = Math.fround(lz + Math.fround(t * dz));
+  // Outward normal from P − C = f + (t − t_ca)·D, where t − t_ca is exactly ∓√Δ'/a: both terms
+  // are of the sphere's size, so nothing cancels however far away it is (L + t·D would, and
+  // P − C worse). Divided by its own length so that it is unit even where f is inexact.
+  const h = Math.fround((t === t0 ? -sqrtDisc : sqrtDisc) / a);
+  const px = Math.fround(fx + Math.fround(h * dx));
+  const py = Math.fround(fy + Math.fround(h * dy));
+  const pz = Math.fround(fz + Math.fround(h * dz));
   const len = Math.fround(
     Math.sqrt(
       Math.fround(Math.fround(Math.fround(px * px) + Math.fround(py * py)) + Math.fround(pz * pz)),
     ),
   );
+  if (!(len > 0 && Math.fround(len - len) === 0)) {
+    // r² underflowed beside |L|² (a sphere ~1e300 times smaller than its distance): no normal
+    out.code = INVALID;
+    out.t = out.nx = out.ny = out.nz = NaN;
+    return;
+  }
   out.nx = Math.fround(px / len);
   out.ny = Math.fround(py / len);
   out.nz = Math.fround(pz / len);
-  out.t = Math.fround(t + 0);
+  out.t = t;
   out.code = HIT;
 }
 /**

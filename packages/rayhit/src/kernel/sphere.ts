@@ -60,43 +60,64 @@ export function solveSphere(
   out.sL = 1;
   if (!(disc >= 0)) {
     out.code = NO_REAL_ROOTS;
-    out.t = NaN;
-    out.t0 = NaN;
-    out.t1 = NaN;
+    out.t = out.t0 = out.t1 = out.nx = out.ny = out.nz = NaN;
     return;
   }
+  sphereRoots(fx, fy, fz, dx, dy, dz, a, halfB, c, disc, tMin, tMax, out);
+}
+
+/**
+ * The stable roots of a·t² + 2b'·t + c = 0 given Δ' ≥ 0, the one in range and its normal.
+ * A function of its own so that it and solveSphere each stay under V8's inlining limit (460
+ * bytes of bytecode): a batch loop then inlines the whole kernel and keeps the numbers unboxed.
+ */
+function sphereRoots(
+  fx: number, // f = L − (b'/a)·D
+  fy: number,
+  fz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  a: number,
+  halfB: number,
+  c: number,
+  disc: number,
+  tMin: number,
+  tMax: number,
+  out: SphereSolution,
+): void {
   const sqrtDisc = Math.sqrt(disc);
   const q = halfB >= 0 ? -(halfB + sqrtDisc) : sqrtDisc - halfB;
-  let t0 = 0; // q = 0 only when b' = Δ' = 0: the double root is 0
-  let t1 = 0;
-  if (q !== 0) {
-    const qa = q / a;
-    const cq = c / q;
-    t0 = qa < cq ? qa : cq;
-    t1 = qa < cq ? cq : qa;
-  }
-  out.t0 = t0 + 0; // + 0 turns a −0 root (c = 0) into 0
-  out.t1 = t1 + 0;
-  let t;
-  if (t0 >= tMin && t0 <= tMax) {
-    t = t0;
-  } else if (t1 >= tMin && t1 <= tMax) {
-    t = t1;
-  } else {
+  const qa = q / a;
+  const cq = q === 0 ? qa : c / q; // q = 0 only when b' = Δ' = 0: the double root 0 = q/a
+  const t0 = (qa < cq ? qa : cq) + 0; // + 0 turns a −0 root (c = 0) into 0
+  const t1 = (qa < cq ? cq : qa) + 0;
+  out.t0 = t0;
+  out.t1 = t1;
+  const t = t0 >= tMin && t0 <= tMax ? t0 : t1;
+  if (!(t >= tMin && t <= tMax)) {
     out.code = t1 < tMin ? BEHIND : BEYOND;
-    out.t = NaN;
+    out.t = out.nx = out.ny = out.nz = NaN;
     return;
   }
-  // Outward normal from L + t·D (relative to C), never from P − C, which cancels far away;
-  // divided by its own length (not r) so that it is unit even where the point is inexact.
-  const px = lx + t * dx;
-  const py = ly + t * dy;
-  const pz = lz + t * dz;
+  // Outward normal from P − C = f + (t − t_ca)·D, where t − t_ca is exactly ∓√Δ'/a: both terms
+  // are of the sphere's size, so nothing cancels however far away it is (L + t·D would, and
+  // P − C worse). Divided by its own length so that it is unit even where f is inexact.
+  const h = (t === t0 ? -sqrtDisc : sqrtDisc) / a;
+  const px = fx + h * dx;
+  const py = fy + h * dy;
+  const pz = fz + h * dz;
   const len = Math.sqrt(px * px + py * py + pz * pz);
+  if (!(len > 0 && len - len === 0)) {
+    // r² underflowed beside |L|² (a sphere ~1e300 times smaller than its distance): no normal
+    out.code = INVALID;
+    out.t = out.nx = out.ny = out.nz = NaN;
+    return;
+  }
   out.nx = px / len;
   out.ny = py / len;
   out.nz = pz / len;
-  out.t = t + 0;
+  out.t = t;
   out.code = HIT;
 }
 
