@@ -9,6 +9,7 @@
 
 import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
+import { stripVTControlCharacters } from 'node:util';
 import { fileURLToPath } from 'node:url';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
@@ -95,7 +96,7 @@ for (const [name, command, args, needs, vectorsKey] of selected) {
   console.log(`\n▶ ${name}: ${command} ${args.join(' ')}`);
   const started = Date.now();
   const r = await run(command, args);
-  const m = vectorsKey ? VECTOR_LINE.exec(r.out.replace(/\x1b\[[0-9;]*m/g, '')) : null;
+  const m = vectorsKey ? VECTOR_LINE.exec(stripVTControlCharacters(r.out)) : null;
   if (m) {
     vectorResults[vectorsKey] = {
       passed: Number(m[1]),
