@@ -71,7 +71,7 @@ describe('a full reading of the page', () => {
         performance.getEntriesByType('resource').map((e) => e.name),
       );
       expect(urls.length).toBeGreaterThan(0);
-      expect(urls.filter((u) => !u.startsWith(`${location.origin}/`))).toEqual([]);
+      expect(urls.filter((u) => !u.startsWith(`${server.origin}/`))).toEqual([]);
     } finally {
       await o.close();
     }
@@ -79,19 +79,15 @@ describe('a full reading of the page', () => {
 });
 
 describe('the recorder', () => {
-  test('sees an inline script, eval, an inline style and a foreign fetch being refused', async () => {
+  // (eval is not tried here: code run through the DevTools protocol is exempt from the page's
+  // CSP, so it would prove nothing; the meta test above checks that unsafe-eval is absent.)
+  test('sees an inline script, an inline style and a foreign fetch being refused', async () => {
     const o = await openPage(browser, server);
     try {
       const outcome = await o.page.evaluate(async () => {
         const s = document.createElement('script');
         s.textContent = 'window.__inlineRan = true';
         document.body.appendChild(s);
-        let evalRan = false;
-        try {
-          evalRan = (0, eval)('true') === true;
-        } catch {
-          /* refused, as it must be */
-        }
         const d = document.createElement('div');
         d.setAttribute('style', 'color: red');
         document.body.appendChild(d);
@@ -105,17 +101,15 @@ describe('the recorder', () => {
         await new Promise((r) => setTimeout(r, 300));
         return {
           inlineRan: (window as unknown as { __inlineRan?: boolean }).__inlineRan === true,
-          evalRan,
           fetched,
         };
       });
-      expect(outcome).toEqual({ inlineRan: false, evalRan: false, fetched: false });
+      expect(outcome).toEqual({ inlineRan: false, fetched: false });
       const seen = await cspViolations(o.page);
       expect(seen.some((v) => v.startsWith('script-src'))).toBe(true);
-      expect(seen.some((v) => v.includes('eval'))).toBe(true);
       expect(seen.some((v) => v.startsWith('style-src'))).toBe(true);
       expect(seen.some((v) => v.startsWith('connect-src'))).toBe(true);
-      expect(o.problems.cspViolations.length).toBeGreaterThanOrEqual(4);
+      expect(o.problems.cspViolations.length).toBeGreaterThanOrEqual(3);
     } finally {
       await o.close();
     }

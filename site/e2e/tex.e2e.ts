@@ -44,7 +44,7 @@ async function errorsFor(scene: Scene): Promise<string[]> {
   }
 }
 
-describe('every derivation line typesets', () => {
+describe('every derivation line typesets, with no page error', () => {
   test('in the default scene', async () => {
     expect(await errorsFor(sceneWith())).toEqual([]);
   });
@@ -58,7 +58,7 @@ describe('every derivation line typesets', () => {
       'a large b (far origin)',
       sceneWith(
         ['ray.origin', { x: -1e6, y: 1e6, z: 5e5 }],
-        ['ray.direction', { x: 3, y: 1, z: 2 }],
+        ['ray.direction', { x: -3, y: 1, z: 2 }],
       ),
     ],
     [
@@ -68,6 +68,8 @@ describe('every derivation line typesets', () => {
         ['plane.normal', { x: 0, y: 1e-9, z: 0 }],
       ),
     ],
+    // Found by the random sweep below: a range of subnormal numbers (tMin > tMax).
+    ['a subnormal range', sceneWith(['range.tMin', 9.4e-323], ['range.tMax', 6.4e-323])],
   ])('with %s', async (_what, scene) => {
     expect(await errorsFor(scene)).toEqual([]);
   });

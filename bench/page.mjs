@@ -1,0 +1,332 @@
+// Page latency and load, measured in headless Chromium on the built page (a benchmark: it
+// prints numbers and the goals from issue 3; it asserts nothing).
+//
+//   npm run build && npm run bench:page        (options: --runs=N --loads=N --json)
+//
+// Method
+// - Main-thread work per input: in the page, N synthetic events (an `input` on the sphere's
+//   radius field; an arrow-key `keydown` on the sphere view's selected handle). For each:
+//   a rAF callback A is registered, t0 = now, the event is dispatched (the handler runs and the
+//   store changes), then ten chained microtasks let Svelte flush every effect (DOM and KaTeX),
+//   tDom = now; then a rAF callback B is registered. All rAF callbacks of the next frame run in
+//   registration order — A, the views' own render callbacks (three.js, plots), B — so B's
+//   start minus A's start is the canvas work. Work = (tDom − t0) + (tB − tA): handler start to
+//   DOM and canvas updated, without the idle wait for the frame. One event per frame.
+// - Event Timing: trusted input from the DevTools protocol (keyboard presses on the radius
+//   field, on the sphere view's handle, and typed digits), observed with PerformanceObserver
+//   type 'event', durationThreshold 16 (the smallest allowed). Per interaction the longest
+//   entry counts; an interaction with no entry took < 16 ms (reported as "<16").
+// - First full render: a rAF loop from an init script marks the first frame where every
+//   section's derivation is typeset and the first 3D view has drawn (its handle labels are
+//   placed by the renderer's first frame); time from navigation start. LCP is shown beside it.
+//   Cold loads, a fresh browser context each.
+// - JavaScript before first render: every .js resource whose fetch started before that mark
+//   (Resource Timing), its file read from site/dist and gzipped here with zlib (level 9; the
+//   static server does not compress).
+import { spawn } from 'node:child_process';
+import { existsSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
+import { chromium } from 'playwright-core';
+
+const ROOT = fileURLToPath(new URL('..', import.meta.url));
+const DIST = `${ROOT}site/dist/`;
+const arg = (name, fallback) => {
+  const a = process.argv.find((s) => s.startsWith(`--${name}=`));
+  return a ? Number(a.slice(name.length + 3)) : fallback;
+};
+const RUNS = arg('runs', 300);
+const LOADS = arg('loads', 5);
+const JSON_OUT = process.argv.includes('--json');
+
+const GOALS = { p95WorkMs: 4, p98EventMs: 50, firstRenderMs: 1000, jsKb: 250 };
+
+if (!existsSync(`${DIST}index.html`)) {
+  console.error(
+    `bench:page needs the built page: ${DIST}index.html is missing. Run \`npm run build\` first.`,
+  );
+  process.exit(1);
+}
+
+async function serve() {
+  const child = spawn(process.execPath, [`${ROOT}site/serve.mjs`], {
+    env: { ...process.env, PORT: '0' },
+    stdio: ['ignore', 'pipe', 'inherit'],
+  });
+  let out = '';
+  const origin = await new Promise((resolve, reject) => {
+    child.stdout.on('data', (b) => {
+      out += b;
+      const m = /http:\/\/127\.0\.0\.1:(\d+)\//.exec(out);
+      if (m) resolve(`http://127.0.0.1:${m[1]}`);
+    });
+    child.once('exit', (code) => reject(new Error(`serve.mjs exited with ${code}`)));
+  });
+  return { origin, close: () => child.kill() };
+}
+
+const quantile = (xs, q) => {
+  if (xs.length === 0) return NaN;
+  const s = [...xs].sort((a, b) => a - b);
+  const i = Math.min(s.length - 1, Math.max(0, Math.ceil(q * s.length) - 1));
+  return s[i];
+};
+const median = (xs) => quantile(xs, 0.5);
+
+// Marks the first full render (see the header) and keeps LCP and Event Timing entries.
+const INIT = `(() => {
+  const w = window;
+  w.__bench = { firstRender: null, lcp: null, events: [] };
+  const ready = () => {
+    for (const id of ['ray', 'plane', 'transform', 'sphere', 'geometric'])
+      if (!document.querySelector('#' + id + ' .steps .katex')) return false;
+    if (!document.querySelector('#precision tbody tr')) return false;
+    return !!document.querySelector('#ray .scene3d .overlay .label-handle');
+  };
+  const tick = () => {
+    if (ready()) {
+      w.__bench.firstRender = performance.now();
+      performance.mark('rayhit-first-render');
+    } else requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+  new PerformanceObserver((l) => {
+    for (const e of l.getEntries()) w.__bench.lcp = e.startTime;
+  }).observe({ type: 'largest-contentful-paint', buffered: true });
+  new PerformanceObserver((l) => {
+    for (const e of l.getEntries())
+      w.__bench.events.push({ name: e.name, duration: e.duration, interactionId: e.interactionId || 0, startTime: e.startTime });
+  }).observe({ type: 'event', durationThreshold: 16, buffered: true });
+})();`;
+
+async function openPage(browser, origin) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  await context.addInitScript(INIT);
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  await page.goto(`${origin}/`);
+  await page.waitForFunction(() => window.__bench?.firstRender !== null, undefined, {
+    timeout: 60_000,
+  });
+  return { context, page, errors };
+}
+
+async function loadMetrics(browser, origin) {
+  const { context, page } = await openPage(browser, origin);
+  const m = await page.evaluate(() => ({
+    firstRender: window.__bench.firstRender,
+    lcp: window.__bench.lcp,
+    js: performance
+      .getEntriesByType('resource')
+      .filter((e) => new URL(e.name).pathname.endsWith('.js'))
+      .map((e) => ({ path: new URL(e.name).pathname, startTime: e.startTime })),
+  }));
+  await context.close();
+  const before = m.js.filter((e) => e.startTime < m.firstRender);
+  const files = [...new Set(before.map((e) => e.path))];
+  let raw = 0;
+  let gz = 0;
+  for (const f of files) {
+    const body = readFileSync(`${DIST}${f.replace(/^\//, '')}`);
+    raw += body.length;
+    gz += gzipSync(body, { level: 9 }).length;
+  }
+  const later = [...new Set(m.js.filter((e) => e.startTime >= m.firstRender).map((e) => e.path))];
+  return { firstRender: m.firstRender, lcp: m.lcp, files, raw, gz, later };
+}
+
+/** In-page: N synthetic events, each measured from handler start to DOM and canvas updated. */
+async function workPerInput(page, kind, runs) {
+  return page.evaluate(
+    async ({ kind, runs }) => {
+      const frame = () => new Promise((r) => requestAnimationFrame(() => r()));
+      const field = document.querySelector('#sphere input[aria-label="radius r"]');
+      const view = document.querySelector('#sphere .scene3d .view');
+      if (!field || !view) throw new Error('bench: the sphere section has no radius field or view');
+      const samples = [];
+      const domSamples = [];
+      for (let i = 0; i < runs + 10; i++) {
+        await frame();
+        let tA = 0;
+        let tB = 0;
+        requestAnimationFrame(() => (tA = performance.now()));
+        const t0 = performance.now();
+        if (kind === 'field') {
+          field.value = String(1 + ((i % 20) + 1) / 100);
+          field.dispatchEvent(new Event('input', { bubbles: true }));
+        } else {
+          const key = i % 2 === 0 ? 'ArrowRight' : 'ArrowLeft';
+          view.dispatchEvent(
+            new KeyboardEvent('keydown', { key, bubbles: true, cancelable: true }),
+          );
+        }
+        let p = Promise.resolve();
+        for (let k = 0; k < 10; k++) p = p.then(() => undefined);
+        await p;
+        const tDom = performance.now();
+        await new Promise((r) =>
+          requestAnimationFrame(() => {
+            tB = performance.now();
+            r();
+          }),
+        );
+        if (i >= 10) {
+          samples.push(tDom - t0 + (tB - tA));
+          domSamples.push(tDom - t0);
+        }
+      }
+      return { samples, domSamples };
+    },
+    { kind, runs },
+  );
+}
+
+/** Trusted key presses; returns, per interaction, its longest Event Timing duration or null. */
+async function eventTiming(page, runs) {
+  const radius = page.locator('#sphere input[aria-label="radius r"]');
+  const view = page.locator('#sphere .scene3d .view');
+  const out = { field: [], handle: [], typing: [] };
+  const collect = async (bucket, act) => {
+    const before = await page.evaluate(() => window.__bench.events.length);
+    for (let i = 0; i < runs; i++) await act(i);
+    await page.waitForTimeout(500);
+    const entries = await page.evaluate((n) => window.__bench.events.slice(n), before);
+    // Group entries by interaction; events without an interactionId stand alone.
+    const by = new Map();
+    for (const e of entries) {
+      const k = e.interactionId || `${e.name}@${e.startTime}`;
+      by.set(k, Math.max(by.get(k) ?? 0, e.duration));
+    }
+    const reported = [...by.values()];
+    out[bucket] = [...reported, ...Array(Math.max(0, runs - reported.length)).fill(null)];
+  };
+  await radius.focus();
+  await collect('field', (i) => page.keyboard.press(i % 2 ? 'ArrowDown' : 'ArrowUp'));
+  await view.focus();
+  await page.keyboard.press('Tab'); // select the first handle
+  await collect('handle', (i) => page.keyboard.press(i % 2 ? 'ArrowLeft' : 'ArrowRight'));
+  await radius.focus();
+  await page.keyboard.press('End');
+  await collect('typing', (i) => page.keyboard.press(i % 2 ? 'Backspace' : String(i % 10)));
+  return out;
+}
+
+const fmtMs = (x) => (x === null ? '<16' : Number.isFinite(x) ? x.toFixed(2) : 'n/a');
+const p98Event = (xs) => {
+  // Unreported interactions are below the 16 ms threshold: sort them first.
+  const vals = xs.map((x) => (x === null ? -1 : x));
+  const q = quantile(vals, 0.98);
+  return q < 0 ? null : q;
+};
+
+const server = await serve();
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+  args: [
+    '--headless=new',
+    '--no-sandbox',
+    '--disable-gpu',
+    '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader',
+    '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1',
+    '--component-updater=url-source=http://127.0.0.1:9',
+  ],
+});
+try {
+  const loads = [];
+  for (let i = 0; i < LOADS; i++) loads.push(await loadMetrics(browser, server.origin));
+  const { context, page, errors } = await openPage(browser, server.origin);
+  await page.locator('#sphere .view3d').scrollIntoViewIfNeeded();
+  await page.waitForSelector('#sphere .scene3d .overlay .label-handle', { timeout: 60_000 });
+  // Select a handle for the synthetic key events (the first Tab in the view picks O).
+  await page.locator('#sphere .scene3d .view').focus();
+  await page.keyboard.press('Tab');
+  const field = await workPerInput(page, 'field', RUNS);
+  const handle = await workPerInput(page, 'handle', RUNS);
+  const et = await eventTiming(page, Math.min(RUNS, 150));
+  await context.close();
+
+  const allEt = [...et.field, ...et.handle, ...et.typing];
+  const first = loads.map((l) => l.firstRender);
+  const lcp = loads.map((l) => l.lcp).filter((x) => x !== null);
+  const kb = loads[0].gz / 1024;
+  const row = (name, med, p95, p98, goal, ok) => ({ name, med, p95, p98, goal, ok });
+  const work = (name, x) =>
+    row(
+      name,
+      median(x.samples),
+      quantile(x.samples, 0.95),
+      undefined,
+      `p95 ≤ ${GOALS.p95WorkMs} ms`,
+      quantile(x.samples, 0.95) <= GOALS.p95WorkMs,
+    );
+  const dom = (x) =>
+    row(
+      '  of which DOM + KaTeX (before the frame)',
+      median(x.domSamples),
+      quantile(x.domSamples, 0.95),
+      undefined,
+      '',
+      null,
+    );
+  const etRow = (name, xs, goal) =>
+    row(
+      name,
+      undefined,
+      undefined,
+      p98Event(xs),
+      goal ? `p98 ≤ ${GOALS.p98EventMs} ms` : '',
+      goal ? (p98Event(xs) ?? 0) <= GOALS.p98EventMs : null,
+    );
+  const rows = [
+    work('main-thread work per input: radius field (input event)', field),
+    dom(field),
+    work('main-thread work per input: 3D handle (arrow key)', handle),
+    dom(handle),
+    etRow('Event Timing duration, all trusted key input', allEt, true),
+    etRow('  radius field arrow keys', et.field, false),
+    etRow('  3D handle arrow keys', et.handle, false),
+    etRow('  typing digits and Backspace', et.typing, false),
+    row(
+      `time to first full render (${LOADS} cold loads)`,
+      median(first),
+      quantile(first, 0.95),
+      undefined,
+      `≤ ${GOALS.firstRenderMs} ms`,
+      median(first) <= GOALS.firstRenderMs,
+    ),
+    row('largest contentful paint', median(lcp), quantile(lcp, 0.95), undefined, '', null),
+  ];
+  if (JSON_OUT) {
+    console.log(JSON.stringify({ rows, loads, et, field, handle }, null, 2));
+  } else {
+    const cell = (x) => (x === undefined ? '' : fmtMs(x));
+    console.log(
+      `rayhit page benchmark — headless Chromium (SwiftShader), ${RUNS} events per input kind`,
+    );
+    console.log('');
+    console.log('| metric | median ms | p95 ms | p98 ms | goal | meets |');
+    console.log('|---|---:|---:|---:|---|---|');
+    for (const r of rows)
+      console.log(
+        `| ${r.name} | ${cell(r.med)} | ${cell(r.p95)} | ${cell(r.p98)} | ${r.goal} | ${r.ok === null ? '' : r.ok ? 'yes' : 'NO'} |`,
+      );
+    console.log(
+      `| JavaScript before first render (gzip, zlib -9) | ${kb.toFixed(1)} KB | | | ≤ ${GOALS.jsKb} KB | ${kb <= GOALS.jsKb ? 'yes' : 'NO'} |`,
+    );
+    console.log('');
+    console.log(
+      `JS before first render: ${loads[0].files.join(', ')} (${(loads[0].raw / 1024).toFixed(1)} KB raw)`,
+    );
+    console.log(`JS loaded after it: ${loads[0].later.join(', ') || 'none'}`);
+    console.log(
+      `Event Timing: ${allEt.filter((x) => x !== null).length} of ${allEt.length} interactions reached the 16 ms threshold`,
+    );
+    if (errors.length) console.log(`page errors during the run: ${errors.join(' | ')}`);
+  }
+} finally {
+  await browser.close();
+  server.close();
+}
