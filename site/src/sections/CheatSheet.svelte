@@ -25,7 +25,7 @@
 </script>
 
 <section id="cheat" class="section" aria-labelledby="cheat-title">
-  <h2 id="cheat-title">Cheat sheet: every case</h2>
+  <h2 id="cheat-title">9. Cheat sheet: every case</h2>
   <p class="prose">
     Each row is a scene; choose it to load it and jump to its derivation. The reason is the name the
     library (and every port) returns.

@@ -147,7 +147,7 @@
       </span>{/if}{/each}{/snippet}
 
 <section id="code" class="section" aria-labelledby="code-title" bind:this={root}>
-  <h2 id="code-title">The code</h2>
+  <h2 id="code-title">8. The code</h2>
   <p class="prose">
     These are the files the tests run, imported into this page when it was built — not copies. The
     names match the derivation: <code>denom</code>, <code>numer</code>, <code>halfB</code>,

@@ -24,9 +24,9 @@
   }
 </script>
 
-<section id="pixels" aria-labelledby="pixels-title">
-  <h2 id="pixels-title">From formulas to pixels</h2>
-  <p>
+<section id="pixels" class="section" aria-labelledby="pixels-title">
+  <h2 id="pixels-title">7. From formulas to pixels</h2>
+  <p class="prose">
     An image is one question per pixel: which surface does the ray through this pixel meet first?
     The camera sits at a point E; for the pixel whose centre is (x, y) it builds the direction D =
     base + x·Δx + y·Δy, so R(t) = E + tD is a ray exactly like the one above. The shader below asks
@@ -34,7 +34,7 @@
     <code>ports/glsl/rayhit.glsl</code>, the very file the GLSL tests run — keeps the smaller t, and
     shades the hit with Lambert's cosine law.
   </p>
-  <p>
+  <p class="prose">
     A second ray from the hit point P towards the light decides the shadow. Started at t = 0 it may
     hit the surface it leaves: P is rounded, and half the time it sits a hair below the surface —
     shadow acne, the speckle the first checkbox shows. The preview starts it at tMin = {SPAWN_K}·ulp(|E|
@@ -51,7 +51,7 @@
   </div>
   <Preview scene={store.current} {propose} {options} />
   {#if refused}<p class="refused" role="alert">{refused}</p>{/if}
-  <p>
+  <p class="prose">
     Click any pixel, or focus the image, move with the arrow keys (Shift for bigger steps) and press
     Enter: that pixel's primary ray becomes the ray of every derivation on this page, so you can
     follow the shader's arithmetic for it step by step. The ring marks the pixel.
