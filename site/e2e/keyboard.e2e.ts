@@ -106,7 +106,10 @@ describe('a keyboard-only journey', () => {
           !el.closest('[inert],[hidden]')
         );
       };
-      const all = [...document.querySelectorAll(sel)].filter(visible);
+      // tabindex="-1" takes a control out of the Tab order on purpose (a roving-tabindex tab list).
+      const all = [...document.querySelectorAll<HTMLElement>(sel)].filter(
+        (el) => visible(el) && el.tabIndex >= 0,
+      );
       const name = (el: Element) =>
         `#${el.closest('section[id]')?.id ?? el.closest('header,footer')?.tagName.toLowerCase() ?? '?'} ` +
         `${el.tagName.toLowerCase()} "${(el.getAttribute('aria-label') ?? el.textContent ?? '').trim().slice(0, 50)}"`;
