@@ -12,7 +12,7 @@ import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
-import { cameraRays, PLANE, raysFileBytes, SIDE, SPHERE, unitRays } from './lib/scene.mjs';
+import { cameraRays, PLANE, raysFileBytes, SIDE, SPHERE } from './lib/scene.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const build = `${root}bench/build/`;
@@ -114,10 +114,25 @@ const lscpu = run('lscpu', []);
 const model = lscpu.ok ? /Model name:\s*(.+)/.exec(lscpu.out)?.[1]?.trim() : undefined;
 if (model) machine.cpu = model;
 
-// --- JavaScript --------------------------------------------------------------------------
+// --- JavaScript ----------------------------------------------------------------------------
+// Each group in its own process (bench/lib/js-child.mjs): type feedback from one storage type
+// does not slow the other, and the per-call kernels do not share feedback with the batch ones.
+const JS_GROUPS = [
+  ['call-sphere', 'three-sphere'],
+  ['call-plane', 'three-plane'],
+  ['batch-sphere-f64', 'batch-plane-f64', 'textbook-sphere-f64'],
+  ['batch-sphere-f32', 'batch-plane-f32'],
+];
 console.error(`bench: JavaScript, ${n} rays, ${REPS} passes each`);
-const { jsCases, timeCases } = await import('./lib/js.mjs');
-const jsResults = timeCases(jsCases(soa, unitRays(soa)), n, { reps: REPS, warmup: 5 });
+/** @type {{ name: string, group: string, hits: number, nsPerRay: number }[]} */
+const jsResults = [];
+for (const groups of JS_GROUPS) {
+  const r = run(process.execPath, ['bench/lib/js-child.mjs', String(REPS), groups.join(',')]);
+  if (!r.ok) throw new Error(`bench: JavaScript cases ${groups.join(', ')} failed:\n${r.err}`);
+  for (const line of r.out.split('\n').filter((l) => l.startsWith('{'))) {
+    jsResults.push(JSON.parse(line));
+  }
+}
 const js = new Map(jsResults.map((r) => [r.group, r]));
 
 // --- C: the same algorithm, and the port -------------------------------------------------

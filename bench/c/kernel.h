@@ -12,6 +12,9 @@
 /* limits.f64.ts */
 #define K_HI2 0x1p400
 #define K_LO2 0x1p-400
+#define K_PLANE_HI2 0x1p1000
+#define K_PLANE_LO2 0x1p-1000
+#define K_MIN_NORMAL 0x1p-1022
 #define K_POW2_LIMIT 1000.0
 
 enum { K_HIT = 0, K_PARALLEL = 1, K_IN_PLANE = 2, K_NO_REAL_ROOTS = 3, K_BEHIND = 4, K_BEYOND = 5, K_INVALID = 6 };
@@ -92,8 +95,15 @@ static inline void k_solve_sphere(double ox, double oy, double oz, double dx, do
         out->t = out->nx = out->ny = out->nz = NAN;
         return;
     }
-    double px = lx + t * dx, py = ly + t * dy, pz = lz + t * dz;
+    /* P − C = f ∓ (√Δ'/a)·D, divided by its own length */
+    double h = (t == t0 ? -sqrtDisc : sqrtDisc) / a;
+    double px = fx + h * dx, py = fy + h * dy, pz = fz + h * dz;
     double len = sqrt(px * px + py * py + pz * pz);
+    if (!(len > 0 && len - len == 0)) {
+        out->code = K_INVALID;
+        out->t = out->nx = out->ny = out->nz = NAN;
+        return;
+    }
     out->nx = px / len;
     out->ny = py / len;
     out->nz = pz / len;
@@ -140,6 +150,12 @@ static void k_solve_sphere_careful(double ox, double oy, double oz, double dx, d
     }
 }
 
+/* a·b falls below the normal range although neither is zero */
+static int k_lossy(double a, double b) { return a != 0 && b != 0 && fabs(a * b) < K_MIN_NORMAL; }
+
+/* a subnormal number */
+static int k_tiny(double x) { return x != 0 && fabs(x) < K_MIN_NORMAL; }
+
 static inline void k_plane_t(double wx, double wy, double wz, double dx, double dy, double dz, double nx,
                              double ny, double nz, double nn, double tMin, double tMax, double sN,
                              plane_solution *out)
@@ -185,8 +201,18 @@ static void k_solve_plane_careful(double ox, double oy, double oz, double dx, do
     double sN = k_pow2_inverse(k_max3(fabs(nx), fabs(ny), fabs(nz)));
     double sW = k_pow2_inverse(fmax(k_max3(fabs(dx), fabs(dy), fabs(dz)), k_max3(fabs(wx), fabs(wy), fabs(wz))));
     double mx = nx * sN, my = ny * sN, mz = nz * sN;
-    k_plane_t(wx * sW, wy * sW, wz * sW, dx * sW, dy * sW, dz * sW, mx, my, mz, mx * mx + my * my + mz * mz,
-              tMin, tMax, sN * sW, out);
+    double ex = dx * sW, ey = dy * sW, ez = dz * sW;
+    double vx = wx * sW, vy = wy * sW, vz = wz * sW;
+    if (k_tiny(mx) || k_tiny(my) || k_tiny(mz) || k_tiny(ex) || k_tiny(ey) || k_tiny(ez) || k_tiny(vx) ||
+        k_tiny(vy) || k_tiny(vz) || k_lossy(mx, ex) || k_lossy(my, ey) || k_lossy(mz, ez) || k_lossy(mx, vx) ||
+        k_lossy(my, vy) || k_lossy(mz, vz) || (dx != 0 && ex == 0) || (dy != 0 && ey == 0) ||
+        (dz != 0 && ez == 0) || (wx != 0 && vx == 0) || (wy != 0 && vy == 0) || (wz != 0 && vz == 0)) {
+        out->code = K_INVALID;
+        out->t = out->nx = out->ny = out->nz = out->denom = out->numer = NAN;
+        out->sN = 1.0;
+        return;
+    }
+    k_plane_t(vx, vy, vz, ex, ey, ez, mx, my, mz, mx * mx + my * my + mz * mz, tMin, tMax, sN * sW, out);
 }
 
 static inline void k_solve_plane(double ox, double oy, double oz, double dx, double dy, double dz, double px,
@@ -197,7 +223,8 @@ static inline void k_solve_plane(double ox, double oy, double oz, double dx, dou
     double dd = dx * dx + dy * dy + dz * dz;
     double wx = px - ox, wy = py - oy, wz = pz - oz;
     double ww = wx * wx + wy * wy + wz * wz;
-    if (nn <= K_HI2 && nn >= K_LO2 && dd <= K_HI2 && dd >= K_LO2 && ww <= K_HI2 && tMin <= tMax)
+    if (nn <= K_PLANE_HI2 && nn >= K_PLANE_LO2 && dd <= K_PLANE_HI2 && dd >= K_PLANE_LO2 && ww <= K_PLANE_HI2 &&
+        tMin <= tMax)
         k_plane_t(wx, wy, wz, dx, dy, dz, nx, ny, nz, nn, tMin, tMax, 1.0, out);
     else
         k_solve_plane_careful(ox, oy, oz, dx, dy, dz, px, py, pz, nx, ny, nz, tMin, tMax, out);

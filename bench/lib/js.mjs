@@ -14,7 +14,7 @@ import { PLANE, SPHERE } from './scene.mjs';
 /**
  * @typedef {{ ox: Float64Array, oy: Float64Array, oz: Float64Array, dx: Float64Array, dy: Float64Array, dz: Float64Array }} Soa
  * @typedef {{ [K in keyof Soa]: Float64Array | Float32Array }} TypedSoa
- * @typedef {{ name: string, group: string, pass: () => number }} Case  group: a unique key
+ * @typedef {{ name: string, group: string, pass: (start: number, end: number) => number }} Case  group: a unique key; pass(start, end) runs rays[start…end) and returns the hits
  */
 
 /**
@@ -44,8 +44,10 @@ function typed(soa, make) {
  * precision lab and is not a fair speed reference.
  * @param {TypedSoa} rays
  * @param {{ t: Float64Array, reason: Uint8Array }} out
+ * @param {number} start
+ * @param {number} end
  */
-function textbookSphereBatch(rays, out) {
+function textbookSphereBatch(rays, out, start, end) {
   const { ox, oy, oz, dx, dy, dz } = rays;
   const { t, reason } = out;
   const cx = SPHERE.center.x;
@@ -53,7 +55,7 @@ function textbookSphereBatch(rays, out) {
   const cz = SPHERE.center.z;
   const r = SPHERE.radius;
   let hits = 0;
-  for (let i = 0; i < ox.length; i++) {
+  for (let i = start; i < end; i++) {
     const lx = ox[i] - cx;
     const ly = oy[i] - cy;
     const lz = oz[i] - cz;
@@ -115,11 +117,11 @@ export function jsCases(soa, unit) {
     {
       name: 'rayhit intersectRaySphere',
       group: 'call-sphere',
-      pass() {
+      pass(start, end) {
         const { origin: o, direction: d } = sphereRay;
         let hits = 0;
         let sum = 0;
-        for (let i = 0; i < n; i++) {
+        for (let i = start; i < end; i++) {
           o.x = ox[i];
           o.y = oy[i];
           o.z = oz[i];
@@ -139,11 +141,11 @@ export function jsCases(soa, unit) {
     {
       name: 'three.js Ray.intersectSphere',
       group: 'three-sphere',
-      pass() {
+      pass(start, end) {
         const { origin: o, direction: d } = tSphereRay;
         let hits = 0;
         let sum = 0;
-        for (let i = 0; i < n; i++) {
+        for (let i = start; i < end; i++) {
           o.set(unit.ox[i], unit.oy[i], unit.oz[i]);
           d.set(unit.dx[i], unit.dy[i], unit.dz[i]);
           if (tSphereRay.intersectSphere(tSphere, target) !== null) {
@@ -158,11 +160,11 @@ export function jsCases(soa, unit) {
     {
       name: 'rayhit intersectRayPlane',
       group: 'call-plane',
-      pass() {
+      pass(start, end) {
         const { origin: o, direction: d } = planeRay;
         let hits = 0;
         let sum = 0;
-        for (let i = 0; i < n; i++) {
+        for (let i = start; i < end; i++) {
           o.x = ox[i];
           o.y = oy[i];
           o.z = oz[i];
@@ -182,11 +184,11 @@ export function jsCases(soa, unit) {
     {
       name: 'three.js Ray.intersectPlane',
       group: 'three-plane',
-      pass() {
+      pass(start, end) {
         const { origin: o, direction: d } = tPlaneRay;
         let hits = 0;
         let sum = 0;
-        for (let i = 0; i < n; i++) {
+        for (let i = start; i < end; i++) {
           o.set(unit.ox[i], unit.oy[i], unit.oz[i]);
           d.set(unit.dx[i], unit.dy[i], unit.dz[i]);
           if (tPlaneRay.intersectPlane(tPlane, target) !== null) {
@@ -201,30 +203,32 @@ export function jsCases(soa, unit) {
     {
       name: 'rayhit intersectSphereBatch f64',
       group: 'batch-sphere-f64',
-      pass: () => intersectSphereBatch(f64, SPHERE, undefined, out64),
+      pass: (start, end) => intersectSphereBatch(f64, SPHERE, undefined, out64, start, end),
     },
     {
       name: 'rayhit intersectSphereBatch f32',
       group: 'batch-sphere-f32',
-      pass: () => intersectSphereBatch(f32, SPHERE, undefined, out32),
+      pass: (start, end) => intersectSphereBatch(f32, SPHERE, undefined, out32, start, end),
     },
     {
       name: 'textbook sphere loop (inline JS) f64',
       group: 'textbook-sphere-f64',
-      pass: () => textbookSphereBatch(f64, out64),
+      pass: (start, end) => textbookSphereBatch(f64, out64, start, end),
     },
     {
       name: 'rayhit intersectPlaneBatch f64',
       group: 'batch-plane-f64',
-      pass: () => intersectPlaneBatch(f64, PLANE, undefined, out64),
+      pass: (start, end) => intersectPlaneBatch(f64, PLANE, undefined, out64, start, end),
     },
     {
       name: 'rayhit intersectPlaneBatch f32',
       group: 'batch-plane-f32',
-      pass: () => intersectPlaneBatch(f32, PLANE, undefined, out32),
+      pass: (start, end) => intersectPlaneBatch(f32, PLANE, undefined, out32, start, end),
     },
   ];
 }
+
+const WARMUP_CHUNK = 4096;
 
 /**
  * Times every case round-robin (one pass of each per repetition, so that load from other
@@ -238,14 +242,21 @@ export function timeCases(cases, n, { reps, warmup }) {
   /** @type {Map<string, { hits: number, samples: number[] }>} */
   const res = new Map();
   for (const c of cases) {
+    // Warm up in short chunks first, so that every line of the pass (the code after its loop
+    // too) has run before V8 optimises it; an on-stack-replaced loop compiled without that
+    // feedback deoptimises at every exit and times the interpreter.
+    for (let sweep = 0; sweep < 2; sweep++) {
+      for (let start = 0; start < n; start += WARMUP_CHUNK)
+        c.pass(start, Math.min(n, start + WARMUP_CHUNK));
+    }
     let hits = 0;
-    for (let w = 0; w < warmup; w++) hits = c.pass();
+    for (let w = 0; w < warmup; w++) hits = c.pass(0, n);
     res.set(c.name, { hits, samples: [] });
   }
   for (let r = 0; r < reps; r++) {
     for (const c of cases) {
       const start = process.cpuUsage();
-      c.pass();
+      c.pass(0, n);
       const used = process.cpuUsage(start);
       res.get(c.name)?.samples.push(((used.user + used.system) * 1000) / n);
     }

@@ -199,13 +199,13 @@ function planeT(
   const numer = Math.fround(
     Math.fround(Math.fround(nx * wx) + Math.fround(ny * wy)) + Math.fround(nz * wz),
   );
-  const invLen = Math.fround(1 / Math.fround(Math.sqrt(nn))); // one division, three products (see sphere.ts)
+  const len = Math.fround(Math.sqrt(nn));
   out.denom = denom;
   out.numer = numer;
   out.sN = sN;
-  out.nx = Math.fround(nx * invLen);
-  out.ny = Math.fround(ny * invLen);
-  out.nz = Math.fround(nz * invLen);
+  out.nx = Math.fround(nx / len);
+  out.ny = Math.fround(ny / len);
+  out.nz = Math.fround(nz / len);
   out.t = NaN;
   if (denom === 0) {
     out.code = numer === 0 ? IN_PLANE : PARALLEL;

@@ -179,13 +179,13 @@ function planeT(
 ): void {
   const denom = nx * dx + ny * dy + nz * dz;
   const numer = nx * wx + ny * wy + nz * wz;
-  const invLen = 1 / Math.sqrt(nn); // one division, three products (see sphere.ts)
+  const len = Math.sqrt(nn);
   out.denom = denom;
   out.numer = numer;
   out.sN = sN;
-  out.nx = nx * invLen;
-  out.ny = ny * invLen;
-  out.nz = nz * invLen;
+  out.nx = nx / len;
+  out.ny = ny / len;
+  out.nz = nz / len;
   out.t = NaN;
   if (denom === 0) {
     out.code = numer === 0 ? IN_PLANE : PARALLEL;
