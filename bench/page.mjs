@@ -27,6 +27,7 @@ import { spawn } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
+import { cpus, loadavg } from 'node:os';
 import { chromium } from 'playwright-core';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
@@ -193,11 +194,11 @@ async function eventTiming(page, runs) {
     for (let i = 0; i < runs; i++) await act(i);
     await page.waitForTimeout(500);
     const entries = await page.evaluate((n) => window.__bench.events.slice(n), before);
-    // Group entries by interaction; events without an interactionId stand alone.
+    // Group entries by interaction (keydown and keyup of one press share an interactionId).
     const by = new Map();
     for (const e of entries) {
-      const k = e.interactionId || `${e.name}@${e.startTime}`;
-      by.set(k, Math.max(by.get(k) ?? 0, e.duration));
+      if (!e.interactionId) continue;
+      by.set(e.interactionId, Math.max(by.get(e.interactionId) ?? 0, e.duration));
     }
     const reported = [...by.values()];
     out[bucket] = [...reported, ...Array(Math.max(0, runs - reported.length)).fill(null)];
@@ -304,7 +305,10 @@ try {
   } else {
     const cell = (x) => (x === undefined ? '' : fmtMs(x));
     console.log(
-      `rayhit page benchmark — headless Chromium (SwiftShader), ${RUNS} events per input kind`,
+      `rayhit page benchmark — headless Chromium (SwiftShader), ${RUNS} events per input kind, ` +
+        `${cpus().length} cores, load average ${loadavg()
+          .map((x) => x.toFixed(1))
+          .join(' ')} at the end`,
     );
     console.log('');
     console.log('| metric | median ms | p95 ms | p98 ms | goal | meets |');
