@@ -129,10 +129,12 @@ export function intersectPlaneBatch(
     );
     t[i] = s.t;
     reason[i] = s.code;
-    if (nx) nx[i] = s.nx;
-    if (ny) ny[i] = s.ny;
-    if (nz) nz[i] = s.nz;
-    if (s.code === REASON_CODE.hit) hits++;
+    // The plane kernel reports the plane's normal for every outcome; a batch miss has none.
+    const hit = s.code === REASON_CODE.hit;
+    if (nx) nx[i] = hit ? s.nx : NaN;
+    if (ny) ny[i] = hit ? s.ny : NaN;
+    if (nz) nz[i] = hit ? s.nz : NaN;
+    if (hit) hits++;
   }
   return hits;
 }
