@@ -112,31 +112,26 @@ function solvePlaneCareful(
   const vx = wx * sW;
   const vy = wy * sW;
   const vz = wz * sW;
-  // Only inputs beyond about 1e±150 get here. If a scaled component, or a product of two
-  // non-zero components, falls below the normal range, digits that decide the answer (a zero
-  // test, a sign) may be gone: say invalid-input rather than risk a wrong classification.
+  // Only inputs beyond about 1e±150 get here. If a non-zero component scales to a subnormal
+  // or to zero, or a product of two non-zero components falls below the normal range, digits
+  // that decide the answer (a zero test, a sign) may be gone: say invalid-input rather than
+  // risk a wrong classification.
   if (
-    tiny(mx) ||
-    tiny(my) ||
-    tiny(mz) ||
-    tiny(ex) ||
-    tiny(ey) ||
-    tiny(ez) ||
-    tiny(vx) ||
-    tiny(vy) ||
-    tiny(vz) ||
+    lost(nx, mx) ||
+    lost(ny, my) ||
+    lost(nz, mz) ||
+    lost(dx, ex) ||
+    lost(dy, ey) ||
+    lost(dz, ez) ||
+    lost(wx, vx) ||
+    lost(wy, vy) ||
+    lost(wz, vz) ||
     lossy(mx, ex) ||
     lossy(my, ey) ||
     lossy(mz, ez) ||
     lossy(mx, vx) ||
     lossy(my, vy) ||
-    lossy(mz, vz) ||
-    (dx !== 0 && ex === 0) ||
-    (dy !== 0 && ey === 0) ||
-    (dz !== 0 && ez === 0) ||
-    (wx !== 0 && vx === 0) ||
-    (wy !== 0 && vy === 0) ||
-    (wz !== 0 && vz === 0)
+    lossy(mz, vz)
   ) {
     out.code = INVALID;
     out.t = out.nx = out.ny = out.nz = out.denom = out.numer = NaN;
@@ -151,9 +146,9 @@ function lossy(a: number, b: number): boolean {
   return a !== 0 && b !== 0 && Math.abs(a * b) < MIN_NORMAL;
 }
 
-/** True for a subnormal number: it carries fewer digits than the kernel assumes. */
-function tiny(x: number): boolean {
-  return x !== 0 && Math.abs(x) < MIN_NORMAL;
+/** True when x ≠ 0 became `scaled`, a subnormal or zero: it carries fewer digits than assumed. */
+function lost(x: number, scaled: number): boolean {
+  return x !== 0 && !(Math.abs(scaled) >= MIN_NORMAL);
 }
 
 /** A power of two s with m·s near 1 (clamped so that s is a finite normal number). */
