@@ -107,6 +107,14 @@ static inline rh_vec3 rh__ldexp3(rh_vec3 v, int e) { return rh__v3(ldexp(v.x, e)
 
 static inline int rh__in_window(double m) { return m >= RH__WIN_INV && m <= RH__WIN; }
 
+/* The plane's dot products multiply two inputs only: components inside 2^±500 (inputs from
+ * 1e-150 to 1e150, mixed within one vector) are used unscaled, so a small component next to a
+ * large one keeps its digits. */
+#define RH__PLANE_WIN 0x1p500
+#define RH__PLANE_WIN_INV 0x1p-500
+
+static inline int rh__in_plane_window(double m) { return m >= RH__PLANE_WIN_INV && m <= RH__PLANE_WIN; }
+
 static inline rh_result rh__miss(rh_reason reason)
 {
     rh_result r;
@@ -140,7 +148,8 @@ static inline rh_result rh_intersect_ray_plane(rh_ray ray, rh_plane plane, doubl
     if (!rh__finite3(W)) return rh__miss(RH_INVALID_INPUT); /* only for coordinates near 1e308 */
 
     mW = rh__maxabs3(W);
-    if (!rh__in_window(rh__maxabs3(n)) || !rh__in_window(rh__maxabs3(D)) || (mW != 0.0 && !rh__in_window(mW))) {
+    if (!rh__in_plane_window(rh__maxabs3(n)) || !rh__in_plane_window(rh__maxabs3(D)) ||
+        (mW != 0.0 && !rh__in_plane_window(mW))) {
         /* Each dot product multiplies two input magnitudes; bring n, D and W to [1, 2) by exact
          * powers of two (t does not depend on |n|; the scales of D and W come back in t). */
         n = rh__ldexp3(n, -rh__ilog2(rh__maxabs3(n)));
