@@ -168,6 +168,17 @@ def _in_window(m: float) -> bool:
     return _WIN_INV <= m <= _WIN
 
 
+# The plane's dot products multiply two inputs only: components inside 2^±500 (inputs from
+# 1e-150 to 1e150, mixed within one vector) are used unscaled, so a small component next to a
+# large one keeps its digits.
+_PLANE_WIN: Final = 2.0**500
+_PLANE_WIN_INV: Final = 2.0**-500
+
+
+def _in_plane_window(m: float) -> bool:
+    return _PLANE_WIN_INV <= m <= _PLANE_WIN
+
+
 def _ilog2(m: float) -> int:
     """e with 2^e <= m < 2^(e+1), for finite m > 0 (frexp handles subnormals too)."""
     return math.frexp(m)[1] - 1
@@ -211,7 +222,11 @@ def intersect_ray_plane(
         return _INVALID  # only for coordinates near 1e308
     e_w = e_d = 0
     m_w = _maxabs(w)
-    if not _in_window(_maxabs(n)) or not _in_window(_maxabs(d)) or (m_w != 0.0 and not _in_window(m_w)):
+    if (
+        not _in_plane_window(_maxabs(n))
+        or not _in_plane_window(_maxabs(d))
+        or (m_w != 0.0 and not _in_plane_window(m_w))
+    ):
         # each dot product multiplies two input magnitudes: bring n, D and W to [1, 2) by exact
         # powers of two (t does not depend on |n|; the scales of D and W come back in t)
         n = _ldexp3(n, -_ilog2(_maxabs(n)))

@@ -58,6 +58,11 @@ def _in_window(m: F64) -> NDArray[np.bool_]:
     return (m >= _WIN_INV) & (m <= _WIN)
 
 
+def _in_plane_window(m: F64) -> NDArray[np.bool_]:
+    """The scalar kernel's plane window, 2^±500 (see __init__.py)."""
+    return (m >= 2.0**-500) & (m <= 2.0**500)
+
+
 def _ilog2(m: F64, where: NDArray[np.bool_]) -> NDArray[np.int64]:
     """e with 2^e <= m < 2^(e+1) on the rows in `where`, 0 elsewhere."""
     e = np.frexp(np.where(where, m, 1.0))[1].astype(np.int64) - 1
@@ -180,7 +185,9 @@ def intersect_plane_batch(
         nrm = np.broadcast_to(np.asarray(n0), (n_rays, 3))
         m_w = _maxabs(w)
         slow = valid & ~(
-            _in_window(_maxabs(nrm)) & _in_window(_maxabs(d0)) & ((m_w == 0.0) | _in_window(m_w))
+            _in_plane_window(_maxabs(nrm))
+            & _in_plane_window(_maxabs(d0))
+            & ((m_w == 0.0) | _in_plane_window(m_w))
         )
         nrm = np.ldexp(nrm, -_ilog2(_maxabs(nrm), slow)[:, None])
         e_d = _ilog2(_maxabs(d0), slow)
