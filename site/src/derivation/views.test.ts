@@ -17,7 +17,11 @@ describe('view models', () => {
       [2, 'hit', 'hit (entry)'],
       [3.6, 'root', 'exit'],
     ]);
-    expect(m.markers[0]?.normal).toEqual({ x: -1, y: 0, z: 0 });
+    // the library's unit normal, exact to rounding (it is computed, not looked up)
+    const n = m.markers[0]?.normal;
+    expect(n?.x).toBeCloseTo(-1, 14);
+    expect(n?.y).toBeCloseTo(0, 14);
+    expect(n?.z).toBeCloseTo(0, 14);
     expect(m.caseName).toBe('hit');
   });
 
