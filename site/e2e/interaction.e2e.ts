@@ -55,7 +55,7 @@ function expectedTex(scene: Scene): { sphere: string[]; plane: string[] } {
   const s = sphereDerivation(scene);
   const p = planeDerivation(scene);
   return {
-    sphere: [...s.steps, s.minTrap, ...s.halfB].map((step) => step.num),
+    sphere: [...s.origin, ...s.steps, s.minTrap, ...s.halfB].map((step) => step.num),
     plane: [...p.origin, ...p.steps].map((step) => step.num),
   };
 }
