@@ -34,10 +34,13 @@ export function fmt(x: number, digits: Digits = 6): string {
   return s;
 }
 
-/** fmt(x), parenthesised when it starts with a minus sign (for substituting into a product). */
+/**
+ * fmt(x), parenthesised when it starts with a minus sign or is written with a power of ten, so
+ * that it can be substituted into a product or raised to a power (1 \times 10^{-5}^2 is not TeX).
+ */
 export function fmtp(x: number, digits: Digits = 6): string {
   const s = fmt(x, digits);
-  return s.startsWith('-') ? `(${s})` : s;
+  return s.startsWith('-') || s.includes('\\times') ? `(${s})` : s;
 }
 
 /** A vector as a TeX tuple. */

@@ -198,7 +198,8 @@
       </div>
       <p class="run">{runLine(tab?.id)}</p>
       <!-- svelte-ignore a11y_no_noninteractive_tabindex -->
-      <pre tabindex="0" aria-label="Source of {file?.path}"><code>{@render render(tokens)}</code
+      <pre tabindex="0" role="region" aria-label="Source of {file?.path}"><code
+          >{@render render(tokens)}</code
         ></pre>
     </div>
   {/if}

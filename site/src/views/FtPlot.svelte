@@ -187,7 +187,7 @@
       {/if}
       <text class="axis-name" x={x0 - 6} y={y0 + 10} text-anchor="end">f(t)</text>
       <text class="axis-name" x={x1 + 5} y={y1 + 18}>t</text>
-      {#each ticks as tk (tk.t)}
+      {#each ticks as tk, i (i)}
         <line class="tick" x1={xs(tk.t)} x2={xs(tk.t)} {y1} y2={y1 + 5} />
         {@const at = placeLabel(xs(tk.t), tk.text, 0)}
         <text class="small" x={at.x} y={y1 + 18} text-anchor={at.anchor}>{tk.text}</text>
@@ -199,7 +199,7 @@
         {@const at = placeLabel(probe.x, probe.text, 0)}
         <text class="small halo" x={at.x} y={y0 + 12} text-anchor={at.anchor}>{probe.text}</text>
       {/if}
-      {#each rootPlaced as r (r.text)}
+      {#each rootPlaced as r, i (i)}
         {#if inDom(r.t)}
           <circle
             class={r.chosen ? 'root chosen' : 'root'}
