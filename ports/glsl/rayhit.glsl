@@ -157,23 +157,23 @@ RayhitSphereInput rayhitSphereInput(vec3 o, vec3 d, vec3 c, float r, float tMin,
 }
 
 // The smallest root of the ordered scaled roots in [tMin, tMax], or why there is none; the
-// hit's outward normal is (L + tD)/r, computed in scaled units (never from P − C, which
-// cancels). A root that leaves the float range when unscaled is no representable hit.
-RayHit rayhitSphereChoose(RayhitSphereInput s, bool realRoots, float ts0, float ts1, vec3 d,
-                          float tMin, float tMax) {
+// hit's outward normal is the normalised P − C the caller gives for that root (n0 or n1, in
+// scaled units, never from P − C computed from P, which cancels). A root that leaves the float
+// range when unscaled is no representable hit.
+RayHit rayhitSphereChoose(RayhitSphereInput s, bool realRoots, float ts0, float ts1, vec3 n0,
+                          vec3 n1, vec3 d, float tMin, float tMax) {
   // ts == 0 stays 0 even if back overflowed (0 · ∞ would be NaN).
   float t0 = ts0 == 0.0 ? 0.0 : ts0 * s.back;
   float t1 = ts1 == 0.0 ? 0.0 : ts1 * s.back;
   bool in0 = t0 >= tMin && t0 <= tMax;
   bool in1 = t1 >= tMin && t1 <= tMax;
   float t = in0 ? t0 : t1;
-  float ts = in0 ? ts0 : ts1;
   int reason = !s.valid ? RAYHIT_INVALID_INPUT
              : !realRoots ? RAYHIT_NO_REAL_ROOTS
              : (in0 || in1) ? (rayhitIsFinite(t) ? RAYHIT_HIT : t > 0.0 ? RAYHIT_BEYOND : RAYHIT_BEHIND)
              : t1 < tMin ? RAYHIT_BEHIND
              : RAYHIT_BEYOND;
-  return rayhitResult(reason, t, normalize(s.l + ts * s.d), d);
+  return rayhitResult(reason, t, normalize(in0 ? n0 : n1), d);
 }
 
 RayHit rayhitIntersectSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
@@ -191,7 +191,10 @@ RayHit rayhitIntersectSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float 
   // q = 0 means b' = 0 and Δ' = 0: a double root at t = 0 (c/q would be 0/0).
   float ts0 = q == 0.0 ? 0.0 : min(ra, rc);
   float ts1 = q == 0.0 ? 0.0 : max(ra, rc);
-  return rayhitSphereChoose(s, disc >= 0.0, ts0, ts1, d, tMin, tMax);
+  // P − C = f ∓ (√Δ'/a)·D for the near and far root: both terms are of the sphere's size, so
+  // nothing cancels however far away it is (L + t·D would, in float32 from about 1e6 radii).
+  vec3 h = (sqrtDisc / a) * s.d;
+  return rayhitSphereChoose(s, disc >= 0.0, ts0, ts1, closest - h, closest + h, d, tMin, tMax);
 }
 
 // The textbook variant, kept for the precision comparison only: b = 2 D·L, Δ = b² − 4ac and
@@ -207,7 +210,8 @@ RayHit rayhitIntersectSphereTextbook(vec3 o, vec3 d, vec3 c, float r, float tMin
   float sqrtDisc = sqrt(max(disc, 0.0));
   float ts0 = (-b - sqrtDisc) / (2.0 * a);
   float ts1 = (-b + sqrtDisc) / (2.0 * a);
-  return rayhitSphereChoose(s, disc >= 0.0, ts0, ts1, d, tMin, tMax);
+  return rayhitSphereChoose(s, disc >= 0.0, ts0, ts1, s.l + ts0 * s.d, s.l + ts1 * s.d, d, tMin,
+                            tMax);
 }
 
 // ---------------------------------------------------------------------------------------------
