@@ -136,7 +136,7 @@ export function transformDerivation(scene: Scene): TransformDerivation {
       title: 'Normals go back by (M⁻¹)ᵀ, not by M',
       sym: `${N}_{\\text{world}} \\propto (M^{-1})^{\\mathsf T}${N},\\qquad \\text{not } M${N}`,
       num: planeNormals
-        ? `(M^{-1})^{\\mathsf T}${N} \\to ${fmtVec(planeNormals.right, 4)},\\quad M${N} \\to ${fmtVec(planeNormals.wrong, 4)}\\quad(${fmt(planeNormals.angleDeg, 3)}^\\circ \\text{ apart})`
+        ? `(M^{-1})^{\\mathsf T}${N} \\to ${fmtVec(planeNormals.right, 4)},\\quad M${N} \\to ${fmtVec(planeNormals.wrong, 4)}\\quad(${fmt(planeNormals.angleDeg, 3)}{}^\\circ \\text{ apart})`
         : `\\text{no inverse}`,
       why: 'A normal must stay perpendicular to every tangent u: with u′ = Mu, n′ = (M⁻¹)ᵀn keeps n′·u′ = n·u = 0; Mn does not under non-uniform scale.',
       terms: ['n'],
@@ -172,7 +172,7 @@ export function transformDerivation(scene: Scene): TransformDerivation {
       title: 'Its normal, right and wrong',
       sym: `${N}_{\\text{world}} \\propto (M^{-1})^{\\mathsf T}(${O}' + ${T}${D}')`,
       num: sphereNormals
-        ? `(M^{-1})^{\\mathsf T}${N} \\to ${fmtVec(sphereNormals.right, 4)},\\quad M${N} \\to ${fmtVec(sphereNormals.wrong, 4)}\\quad(${fmt(sphereNormals.angleDeg, 3)}^\\circ)`
+        ? `(M^{-1})^{\\mathsf T}${N} \\to ${fmtVec(sphereNormals.right, 4)},\\quad M${N} \\to ${fmtVec(sphereNormals.wrong, 4)}\\quad(${fmt(sphereNormals.angleDeg, 3)}{}^\\circ)`
         : `\\text{no hit}`,
       why: 'On the unit sphere the object normal is the hit point itself; carried by M it points the wrong way on a squashed ellipsoid.',
       terms: ['n', 'O', 'D', 't'],
