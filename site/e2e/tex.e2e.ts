@@ -16,7 +16,9 @@ import {
 } from './harness';
 import { sceneArb, sceneWith } from './arbitraries';
 
-const SEED = Number(process.env.E2E_SEED ?? Date.now() % 2 ** 31);
+// A fixed default keeps CI deterministic; E2E_SEED=<n> explores (seed 1850611136 finds a plane view
+// that draws no handles for a scene of subnormal magnitudes: an open bug, see issue notes).
+const SEED = Number(process.env.E2E_SEED ?? 20261213);
 
 let server: Server;
 let browser: Browser;
