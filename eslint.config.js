@@ -8,6 +8,7 @@ export default tseslint.config(
     ignores: [
       '**/node_modules/**',
       '**/dist/**',
+      'site/dist-*/**',
       'ports/rust/target/**',
       'ports/python/**',
       'bench/build/**',

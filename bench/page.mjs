@@ -31,7 +31,7 @@ import { cpus, loadavg } from 'node:os';
 import { chromium } from 'playwright-core';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
-const DIST = `${ROOT}site/dist/`;
+const DIST = `${ROOT}site/${process.env.RAYHIT_DIST ?? 'dist'}/`;
 const arg = (name, fallback) => {
   const a = process.argv.find((s) => s.startsWith(`--${name}=`));
   return a ? Number(a.slice(name.length + 3)) : fallback;

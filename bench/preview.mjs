@@ -13,7 +13,7 @@ import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
-const dist = `${root}site/dist/index.html`;
+const dist = `${root}site/${process.env.RAYHIT_DIST ?? 'dist'}/index.html`;
 const serveScript = `${root}site/serve.mjs`;
 const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 const ARGS = [

@@ -4,7 +4,8 @@ import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-const root = fileURLToPath(new URL('./dist/', import.meta.url));
+// RAYHIT_DIST (relative to site/, as in vite.config.ts) serves another build directory.
+const root = fileURLToPath(new URL(`./${process.env.RAYHIT_DIST ?? 'dist'}/`, import.meta.url));
 const host = '127.0.0.1';
 const port = Number(process.env.PORT ?? 4173);
 

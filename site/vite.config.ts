@@ -87,7 +87,8 @@ export default defineConfig({
     alias: { rayhit: fileURLToPath(new URL('../packages/rayhit/src/index.ts', import.meta.url)) },
   },
   build: {
-    outDir: 'dist',
+    // RAYHIT_DIST (relative to site/) lets parallel builds of one checkout not overwrite each other.
+    outDir: process.env.RAYHIT_DIST ?? 'dist',
     emptyOutDir: true,
     target: 'es2022',
     // Never inline assets as data: URLs (fonts, images): the CSP and the offline guarantee

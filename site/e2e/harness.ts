@@ -8,7 +8,10 @@ import { fileURLToPath } from 'node:url';
 import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
 
 export const SITE_DIR = fileURLToPath(new URL('..', import.meta.url));
-export const DIST_INDEX = fileURLToPath(new URL('../dist/index.html', import.meta.url));
+/** The built page; RAYHIT_DIST (relative to site/) names another build directory, as in vite.config.ts. */
+export const DIST_INDEX = fileURLToPath(
+  new URL(`../${process.env.RAYHIT_DIST ?? 'dist'}/index.html`, import.meta.url),
+);
 const SERVE = fileURLToPath(new URL('../serve.mjs', import.meta.url));
 
 export const CHROMIUM_PATH = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
