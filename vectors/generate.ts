@@ -1020,6 +1020,8 @@ function sphereCases(): Built[] {
       const w = randomUnit(rand);
       const p = perpendicular(w, rand);
       const c: V3 = [-0.5 * dist, 0.125 * dist, 0.75 * dist];
+      // Far away a tiny offset can round away: keep only cases whose inputs differ after rounding.
+      const origins = new Set<string>();
       for (const [tag, f] of [
         ['inside-1e-4', 1 - 1e-4],
         ['inside-1e-8', 1 - 1e-8],
@@ -1029,6 +1031,8 @@ function sphereCases(): Built[] {
         ['outside-1e-4', 1 + 1e-4],
       ] as const) {
         const o = add3(sub3(c, scale3(w, dist)), scale3(p, f));
+        if (origins.has(o.join())) continue;
+        origins.add(o.join());
         const rho = solveSphere({
           origin: o,
           direction: w,
