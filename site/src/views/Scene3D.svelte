@@ -8,7 +8,6 @@
   import { caseColour, caseStyle, paletteVars } from './palette';
   import {
     add,
-    closestTOnLine,
     currentValue,
     dragValue,
     keyMove,
@@ -38,6 +37,8 @@
   // Plain (non-reactive) holders: three.js objects must never become deep proxies.
   let sr: SceneRenderer | null = null;
   let layer: LabelLayer | null = null;
+  // Drag geometry is in the renderer's view units (a handle's point, the pointer's ray); only
+  // the proposed value goes back to world units (sr.toWorld).
   let drag: {
     handle: Handle;
     pointerId: number;
@@ -181,14 +182,14 @@
       const { fine } = stepsFor(sr.sceneBounds);
       const m = untrack(() => model);
       if (h.id === 'probe') {
-        const t = closestTOnLine(m.origin, m.direction, eye, dir);
+        const t = sr.probeT(x, y);
         const dl = len(m.direction);
         if (t !== null && dl > 0) propose('tProbe', roundToStep(t, fine / dl));
         return;
       }
       const hit = onDragPlane(eye, dir, drag.planePoint, drag.planeNormal);
       if (!hit) return;
-      const value = dragValue(h, add(hit, drag.offset), m, fine);
+      const value = dragValue(h, sr.toWorld(add(hit, drag.offset)), m, fine);
       if (value !== null) propose(h.path, value);
       return;
     }

@@ -1,17 +1,23 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { PerspectiveCamera, Vector3 } from 'three';
+import { intersectRayPlane, type Vec3 } from '../../../packages/rayhit/src/index';
 import {
   add,
   anyPerpendicular,
+  clipPlanes,
   closestTOnLine,
   cross,
   currentValue,
   dot,
   dragValue,
+  framingDistance,
+  fromView,
   handlesFor,
   keyMove,
   keyValue,
   len,
+  normalize,
   onDragPlane,
   pickNearest,
   rayExtent,
@@ -20,8 +26,11 @@ import {
   sceneBounds,
   stepsFor,
   sub,
+  toView,
+  toViewModel,
   transformPoint,
   v3,
+  viewRay,
 } from './geom';
 import type { ViewModel } from './types';
 
@@ -207,16 +216,42 @@ describe('sceneBounds and rayExtent', () => {
   });
   it('draws the ray far enough to cross the whole scene', () => {
     const b = sceneBounds(base);
-    const { tBack, tFar } = rayExtent(base, b);
-    const far = add(base.origin, scale(base.direction, tFar));
-    expect(len(sub(far, b.center))).toBeGreaterThan(b.radius);
+    const { back, far, tBack, tFar } = rayExtent(base.origin, len(base.direction), b);
+    const end = add(base.origin, scale(base.direction, tFar));
+    expect(len(sub(end, b.center))).toBeGreaterThan(b.radius);
     expect(tBack).toBeGreaterThan(0);
+    expect(far).toBe(tFar * len(base.direction));
+    expect(back).toBeCloseTo(0.6 * far, 12);
   });
   it('stays finite for a zero direction or non-finite points', () => {
     const m: ViewModel = { ...base, direction: v3(0, 0, 0), origin: v3(NaN, 0, 0) };
     const b = sceneBounds(m);
     expect(Number.isFinite(b.radius) && b.radius > 0).toBe(true);
-    expect(rayExtent(m, b)).toEqual({ tBack: 0, tFar: 0 });
+    expect(rayExtent(m.origin, len(m.direction), b)).toEqual({
+      back: 0,
+      far: 0,
+      tBack: 0,
+      tFar: 0,
+    });
+  });
+  it('draws a ray whose t does not reach across the scene, with no t at its ends', () => {
+    // |D| = 5e-324 in a scene of radius 1: the far end would be t ≈ 4e323, past MAX_VALUE.
+    const r = rayExtent(v3(0, 0, 0), Number.MIN_VALUE, { center: v3(0, 0, 0), radius: 1 });
+    expect(r.far).toBeCloseTo(1.15, 12);
+    expect(r.tFar).toBe(Infinity);
+  });
+  it('covers a scene spanning ±Number.MAX_VALUE with a finite radius', () => {
+    const M = Number.MAX_VALUE;
+    const m: ViewModel = {
+      ...base,
+      origin: v3(-M, -M, 0),
+      direction: v3(1, 1, 0),
+      sphere: { center: v3(M, M, 0), radius: 1 },
+      markers: [],
+    };
+    const b = sceneBounds(m);
+    expect(b.radius).toBe(M);
+    expect(b.center).toEqual(v3(0, 0, 0));
   });
 });
 
@@ -239,5 +274,151 @@ describe('anyPerpendicular and pickNearest', () => {
     ];
     expect(pickNearest(pts, 13, 10, 8)).toBe(1);
     expect(pickNearest(pts, 100, 100, 8)).toBe(-1);
+  });
+});
+
+/** The plane section's model for a scene, its marker from the library (as the section does). */
+function planeModel(o: Vec3, d: Vec3, p: Vec3, n: Vec3): ViewModel {
+  const r = intersectRayPlane({ origin: o, direction: d }, { point: p, normal: n });
+  return {
+    kind: 'plane',
+    origin: o,
+    direction: d,
+    tMin: 0,
+    tMax: Infinity,
+    plane: { point: p, normal: n },
+    markers: r.hit ? [{ t: r.t, point: r.point, label: 'hit', kind: 'hit', normal: r.normal }] : [],
+    caseName: r.hit ? 'hit' : r.reason,
+  };
+}
+
+/**
+ * Where the 3D view's camera puts each handle, in normalised device coordinates: the model is
+ * mapped to view units, framed as SceneRenderer.frame does, and projected by three.js.
+ */
+function handleNdc(model: ViewModel, aspect = 4 / 3): Array<{ id: string; p: Vector3 }> {
+  const vm = toViewModel(model, sceneBounds(model));
+  const b = sceneBounds(vm);
+  const cam = new PerspectiveCamera(40, aspect);
+  const dist = framingDistance(b, 40, aspect);
+  const dir = new Vector3(0.85, 0.55, 1.45).normalize();
+  const c = new Vector3(b.center.x, b.center.y, b.center.z);
+  cam.position.copy(c).addScaledVector(dir, dist);
+  cam.lookAt(c);
+  Object.assign(cam, clipPlanes(dist, b.radius));
+  cam.updateProjectionMatrix();
+  cam.updateMatrixWorld();
+  const right = new Vector3().crossVectors(cam.getWorldDirection(new Vector3()), cam.up);
+  return handlesFor(vm, b, v3(right.x, right.y, right.z)).map((h) => ({
+    id: h.id,
+    p: new Vector3(h.point.x, h.point.y, h.point.z).project(cam),
+  }));
+}
+
+/** A handle three.js draws and the label layer shows: finite, in front of the camera, on screen. */
+const onScreen = (p: Vector3, slack = 1): boolean =>
+  Number.isFinite(p.x) &&
+  Number.isFinite(p.y) &&
+  p.z > -1 &&
+  p.z < 1 &&
+  Math.abs(p.x) <= slack &&
+  Math.abs(p.y) <= slack;
+
+describe('the view frame (scenes of any magnitude are drawn in units near 1)', () => {
+  // Regression: urls.e2e.ts seed 1850611136. A subnormal plane normal puts the hit near 1e201;
+  // framed in world units, near·far overflowed the projection and no handle label was drawn.
+  it('frames the subnormal-normal plane scene of seed 1850611136 with every handle on screen', () => {
+    const m = planeModel(
+      v3(8.227601955695333e-237, -1.5e-323, 9992),
+      v3(9271, -9992, 1.4899152655811837e-225),
+      v3(4e-323, -3.5e-323, -5e-323),
+      v3(7.4e-323, 0, -2.3492232863414e-125),
+    );
+    expect(m.markers[0]?.kind).toBe('hit');
+    const hs = handleNdc(m);
+    expect(hs.map((h) => h.id)).toEqual(['O', 'D', 'P0', 'n']);
+    for (const h of hs) expect(onScreen(h.p, 1.5), `${h.id} at ${h.p.toArray()}`).toBe(true);
+  });
+
+  it('frames a scene made only of subnormal numbers', () => {
+    const m = planeModel(
+      v3(5e-324, 0, -1e-322),
+      v3(1e-323, 5e-324, 2e-323),
+      v3(0, 3e-323, 0),
+      v3(0, 1, 0),
+    );
+    const hs = handleNdc(m);
+    expect(hs.length).toBe(4);
+    for (const h of hs) expect(onScreen(h.p, 1.5), `${h.id} at ${h.p.toArray()}`).toBe(true);
+  });
+
+  it(`puts O, the tip of D and P0 on screen for scenes from 1e-323 to 1e300 (seed ${seed})`, () => {
+    // Each coordinate m × 10^e with its own exponent: scenes mixing subnormal and huge numbers.
+    const big = fc
+      .tuple(fc.double({ min: -9, max: 9, noNaN: true }), fc.integer({ min: -323, max: 300 }))
+      .map(([mant, e]) => mant * 10 ** e)
+      .filter(Number.isFinite);
+    const p3 = fc.tuple(big, big, big).map(([x, y, z]) => v3(x, y, z));
+    const nz = p3.filter((p) => len(p) > 0);
+    fc.assert(
+      fc.property(p3, nz, p3, nz, (o, d, p, n) => {
+        const hs = handleNdc(planeModel(o, d, p, n));
+        for (const h of hs) {
+          if (h.id === 'n') continue; // its tip may stick out past the framed bounds
+          expect(onScreen(h.p, 1.001), `${h.id} at ${h.p.toArray()}`).toBe(true);
+        }
+      }),
+      { seed, numRuns: 400 },
+    );
+  });
+
+  it('maps points into view units and back', () => {
+    const f = { center: v3(1e300, -1e300, 5), radius: 1e300 };
+    const p = v3(2e300, 0, 5);
+    expect(toView(p, f)).toEqual(v3(1, 1, 0));
+    expect(fromView(toView(p, f), f)).toEqual(p);
+    // x − c overflows here; the halves do not.
+    const M = Number.MAX_VALUE;
+    expect(toView(v3(M, 0, 0), { center: v3(-M, 0, 0), radius: M }).x).toBe(2);
+    const tiny = { center: v3(0, 0, 0), radius: 2e-323 };
+    expect(toView(v3(1e-323, -2e-323, 0), tiny)).toEqual(v3(0.5, -1, 0));
+  });
+
+  it('keeps the ray and its t when D is far shorter than the scene', () => {
+    const f = { center: v3(0, 0, 0), radius: 1e4 };
+    const { u, perT } = viewRay(v3(5e-324, 0, 0), f);
+    expect(u).toEqual(v3(1, 0, 0));
+    expect(perT).toBe(Number.MIN_VALUE); // 5e-328 underflows; kept at the least positive
+    const r = viewRay(v3(0, 3e-4, 4e-4), f);
+    expect(r.u).toEqual(v3(0, 0.6, 0.8));
+    expect(r.perT).toBeCloseTo(5e-8, 20);
+  });
+
+  it('places an ellipsoid by the object-to-view matrix', () => {
+    const m: ViewModel = {
+      ...base,
+      kind: 'transform',
+      matrix: [2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 100, 200, 300, 1],
+    };
+    const f = { center: v3(100, 200, 300), radius: 10 };
+    const vm = toViewModel(m, f);
+    for (const q of [v3(1, 0, 0), v3(0, -1, 0), v3(0.3, 0.2, 0.1)]) {
+      const w = transformPoint(m.matrix!, q);
+      const v = transformPoint(vm.matrix!, q);
+      const want = toView(w, f);
+      expect(v.x).toBeCloseTo(want.x, 12);
+      expect(v.y).toBeCloseTo(want.y, 12);
+      expect(v.z).toBeCloseTo(want.z, 12);
+    }
+  });
+});
+
+describe('normalize', () => {
+  it('returns a unit vector for a subnormal one (1 / |p| would overflow)', () => {
+    expect(normalize(v3(3e-323, 0, 0))).toEqual(v3(1, 0, 0));
+    const u = normalize(v3(-2e-323, 0, 2e-323))!;
+    expect(len(u)).toBeCloseTo(1, 15);
+    expect(normalize(v3(0, 0, 0))).toBeNull();
+    expect(normalize(v3(Infinity, 0, 0))).toBeNull();
   });
 });

@@ -19,7 +19,11 @@ export const isFiniteV = (p: V3): boolean =>
 /** p / |p|, or null for a zero or non-finite vector. */
 export function normalize(p: V3): V3 | null {
   const l = len(p);
-  return l > 0 && Number.isFinite(l) ? scale(p, 1 / l) : null;
+  if (!(l > 0) || !Number.isFinite(l)) return null;
+  // A tiny p is first scaled by 2^600 (exact): a subnormal |p| has too few digits, and its
+  // reciprocal overflows to ∞.
+  if (l < 1e-250) return normalize(scale(p, 2 ** 600));
+  return v3(p.x / l, p.y / l, p.z / l);
 }
 
 /** A unit vector perpendicular to p (p need not be unit); null for a zero vector. */
@@ -56,6 +60,15 @@ export function maxScale(m: readonly number[]): number {
   );
 }
 
+const MAX = Number.MAX_VALUE;
+
+/** |p − q|, from halves where the difference overflows (capped at Number.MAX_VALUE). */
+export function distance(p: V3, q: V3): number {
+  const d = len(sub(p, q));
+  if (Number.isFinite(d) || !isFiniteV(p) || !isFiniteV(q)) return d;
+  return Math.min(2 * len(v3(p.x / 2 - q.x / 2, p.y / 2 - q.y / 2, p.z / 2 - q.z / 2)), MAX);
+}
+
 export interface Bounds {
   readonly center: V3;
   readonly radius: number;
@@ -82,22 +95,114 @@ export function sceneBounds(model: ViewModel): Bounds {
   const hi = fin.reduce((a, p) => v3(Math.max(a.x, p.x), Math.max(a.y, p.y), Math.max(a.z, p.z)));
   const center = v3(lo.x / 2 + hi.x / 2, lo.y / 2 + hi.y / 2, lo.z / 2 + hi.z / 2);
   let radius = 0;
-  for (const p of fin) radius = Math.max(radius, len(sub(p, center)));
-  for (const [c, r] of fr) radius = Math.max(radius, len(sub(c, center)) + r);
+  for (const p of fin) radius = Math.max(radius, distance(p, center));
+  for (const [c, r] of fr) radius = Math.max(radius, Math.min(distance(c, center) + r, MAX));
   if (!(radius > 0) || !Number.isFinite(radius)) radius = Math.max(1, len(center) * 1e-3) || 1;
   return { center, radius };
 }
 
 /**
- * How far to draw the ray: t in [−tBack, tFar] covers every point within the bounds, since
- * |O + tD − centre| ≤ R needs |t|·|D| ≤ |O − centre| + R. A conservative bound, no root-solving.
+ * How far to draw the ray from its origin, as lengths (back, far) and as t (tBack, tFar), where
+ * `perT` is the drawn length of one unit of t (|D| in the same units as the bounds). The ray
+ * covers every point within the bounds, since |O + tD − centre| ≤ R needs |t|·|D| ≤
+ * |O − centre| + R: a conservative bound, no root-solving. tBack and tFar are ∞ when the bounds
+ * are more than Number.MAX_VALUE units of t across (a tiny D in a large scene): there is a ray
+ * to draw, but no t to put a tick at.
  */
-export function rayExtent(model: ViewModel, b: Bounds): { tBack: number; tFar: number } {
-  const dl = len(model.direction);
-  if (!(dl > 0) || !Number.isFinite(dl)) return { tBack: 0, tFar: 0 };
-  const reach = (len(sub(model.origin, b.center)) + b.radius) / dl;
-  const tFar = Number.isFinite(reach) ? reach * 1.15 : Number.MAX_VALUE / 4;
-  return { tBack: tFar * 0.6, tFar };
+export function rayExtent(
+  origin: V3,
+  perT: number,
+  b: Bounds,
+): { back: number; far: number; tBack: number; tFar: number } {
+  const reach = len(sub(origin, b.center)) + b.radius;
+  if (!(perT > 0) || !Number.isFinite(perT) || !Number.isFinite(reach))
+    return { back: 0, far: 0, tBack: 0, tFar: 0 };
+  const far = reach * 1.15;
+  const back = far * 0.6;
+  return { back, far, tBack: back / perT, tFar: far / perT };
+}
+
+/**
+ * The world-to-view map of the 3D view: p ↦ (p − centre) / radius of the bounds the camera was
+ * framed on. Scenes span 1e-323 … 1e308, but the camera's projection (near·far) and the GPU's
+ * float32 only work for numbers near 1, so everything is drawn in these units.
+ */
+export type ViewFrame = Bounds;
+
+/** One coordinate into view units; halves where x − c would overflow. */
+function viewCoord(x: number, c: number, r: number): number {
+  const d = x - c;
+  return Number.isFinite(d) ? d / r : ((x / 2 - c / 2) / r) * 2;
+}
+
+/** A world point in view units. */
+export function toView(p: V3, f: ViewFrame): V3 {
+  return v3(
+    viewCoord(p.x, f.center.x, f.radius),
+    viewCoord(p.y, f.center.y, f.radius),
+    viewCoord(p.z, f.center.z, f.radius),
+  );
+}
+
+/** A view point back in world units (the inverse of toView). */
+export function fromView(p: V3, f: ViewFrame): V3 {
+  const r = f.radius;
+  return v3(f.center.x + p.x * r, f.center.y + p.y * r, f.center.z + p.z * r);
+}
+
+/**
+ * The unit direction of D and the view length of one unit of t (|D| / radius). The length is
+ * at least Number.MIN_VALUE for a non-zero D, so that a ray far shorter than its scene is still
+ * drawn (from its unit direction) rather than lost to underflow.
+ */
+export function viewRay(direction: V3, f: ViewFrame): { u: V3 | null; perT: number } {
+  const u = normalize(direction);
+  if (!u) return { u: null, perT: 0 };
+  return { u, perT: Math.max(len(direction) / f.radius, Number.MIN_VALUE) };
+}
+
+/**
+ * The model in view units (see ViewFrame). t values, unit normals and the half-chord (in units
+ * of t) are unchanged, since the map is a translation and a uniform scale.
+ */
+export function toViewModel(model: ViewModel, f: ViewFrame): ViewModel {
+  const p = (q: V3): V3 => toView(q, f);
+  const { u, perT } = viewRay(model.direction, f);
+  const m = model.matrix;
+  return {
+    ...model,
+    origin: p(model.origin),
+    direction: u ? scale(u, perT) : v3(0, 0, 0),
+    plane: model.plane && { point: p(model.plane.point), normal: model.plane.normal },
+    sphere: model.sphere && {
+      center: p(model.sphere.center),
+      radius: model.sphere.radius / f.radius,
+    },
+    // Object to view = (object to world) followed by the map: linear part / r, translation mapped.
+    matrix: m && [
+      ...[0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11].map((i) =>
+        i % 4 === 3 ? (m[i] ?? 0) : (m[i] ?? 0) / f.radius,
+      ),
+      viewCoord(m[12] ?? 0, f.center.x, f.radius),
+      viewCoord(m[13] ?? 0, f.center.y, f.radius),
+      viewCoord(m[14] ?? 0, f.center.z, f.radius),
+      m[15] ?? 1,
+    ],
+    markers: model.markers.map((mk) => ({ ...mk, point: p(mk.point) })),
+    geometric: model.geometric && { ...model.geometric, closest: p(model.geometric.closest) },
+  };
+}
+
+/** Camera clip planes for a camera `distance` from its target, with a scene of `radius`. */
+export function clipPlanes(distance: number, radius: number): { near: number; far: number } {
+  return { near: Math.max(distance * 0.01, Number.MIN_VALUE), far: distance * 2 + radius * 10 };
+}
+
+/** Distance from the bounds' centre at which a camera of this vertical fov (degrees) and aspect sees all of them. */
+export function framingDistance(b: Bounds, fovDeg: number, aspect: number): number {
+  const half = ((fovDeg / 2) * Math.PI) / 180;
+  const hHalf = Math.atan(Math.tan(half) * aspect);
+  return (b.radius / Math.sin(Math.min(half, hHalf))) * 1.12; // a margin for labels
 }
 
 export type HandleId = 'O' | 'D' | 'P0' | 'n' | 'C' | 'r' | 'probe';

@@ -43,7 +43,12 @@ import {
 import {
   add,
   anyPerpendicular,
+  clipPlanes,
+  closestTOnLine,
+  distance,
   dot as dotV,
+  framingDistance,
+  fromView,
   handlesFor,
   isFiniteV,
   len,
@@ -53,14 +58,17 @@ import {
   scale,
   sceneBounds,
   sub,
+  toViewModel,
   v3,
+  viewRay,
   type Bounds,
   type Handle,
   type HandleId,
+  type ViewFrame,
 } from '../geom';
 import { formatDistinct, formatTicks, niceStep, niceTicks } from '../format';
 
-/** A text label anchored at a world point; `cls` picks its CSS look. */
+/** A text label anchored at a point in view units; `cls` picks its CSS look. */
 export interface LabelSpec {
   readonly text: string;
   readonly anchor: V3;
@@ -102,8 +110,15 @@ export class SceneRenderer {
     wire: sphereWireGeometry(),
   };
   private readonly mats = new Map<string, Material>();
+  /** The model as given (world units) and its bounds, which size the keyboard and drag steps. */
   private model: ViewModel | null = null;
   private bounds: Bounds = { center: v3(0, 0, 0), radius: 1 };
+  /** World bounds the camera was last framed on: the world-to-view map (see ViewFrame). */
+  private frameW: ViewFrame | null = null;
+  /** The model in view units, and its bounds: everything three.js sees is near 1 in size. */
+  private view: ViewModel | null = null;
+  private viewBounds: Bounds = { center: v3(0, 0, 0), radius: 1 };
+  /** View-unit bounds the camera was placed on, kept for a resize. */
   private framed: Bounds | null = null;
   /** The reader orbited or zoomed since the last framing: a resize then keeps their camera. */
   private userMoved = false;
@@ -118,6 +133,7 @@ export class SceneRenderer {
   private labels: LabelSpec[] = [];
   private handleLabels: LabelSpec[] = [];
   private handleMeshes = new Map<HandleId, { core: Mesh; halo: Mesh }>();
+  /** The handles, their points in view units (see project, pointerRay, toWorld). */
   handles: Handle[] = [];
   hovered: HandleId | null = null;
   selected: HandleId | null = null;
@@ -163,7 +179,7 @@ export class SceneRenderer {
     } else {
       // three.js rebuilt its GL state on restore, clear colour included: set ours again.
       this.renderer.setClearColor(new Color(PAGE_BACKGROUND), 1);
-      if (this.model) this.setModel(this.model);
+      if (this.model) this.setModel(this.model, { keepCamera: true });
     }
   }
 
@@ -181,21 +197,55 @@ export class SceneRenderer {
   setModel(model: ViewModel, opts: { keepCamera?: boolean } = {}): void {
     this.model = model;
     this.bounds = sceneBounds(model);
-    const f = this.framed;
+    const f = this.frameW;
     const far =
       !f ||
       this.bounds.radius > f.radius * 2.5 ||
       this.bounds.radius < f.radius / 4 ||
-      len(sub(this.bounds.center, f.center)) > f.radius * 1.5;
-    if (far && !opts.keepCamera) this.frame(this.bounds);
+      distance(this.bounds.center, f.center) > f.radius * 1.5;
+    if (!f || (far && !opts.keepCamera)) this.reframe();
+    else this.toView();
     this.build();
     this.requestRender();
   }
 
   /** Puts the camera back on the whole scene. */
   resetView(): void {
-    this.frame(this.bounds);
+    if (!this.model) return;
+    this.reframe();
+    this.build();
     this.requestRender();
+  }
+
+  /** A view-unit point (a handle, a pointer hit) in world units, for the value a drag proposes. */
+  toWorld(p: V3): V3 {
+    return fromView(p, this.frameW ?? this.bounds);
+  }
+
+  /** The t on the model's ray closest to the pointer at canvas pixel (x, y), or null. */
+  probeT(x: number, y: number): number | null {
+    if (!this.model || !this.view) return null;
+    const { u, perT } = viewRay(this.model.direction, this.frameW ?? this.bounds);
+    if (!u) return null;
+    const { eye, dir } = this.pointerRay(x, y);
+    // Along the unit direction (a view length), then into t: D / radius itself may underflow.
+    const s = closestTOnLine(this.view.origin, u, eye, dir);
+    if (s === null) return null;
+    const t = s / perT;
+    return Number.isFinite(t) ? t : null;
+  }
+
+  /** The world-to-view map becomes the current bounds; the camera looks at all of them. */
+  private reframe(): void {
+    this.frameW = this.bounds;
+    this.toView();
+    this.frame(this.viewBounds);
+  }
+
+  private toView(): void {
+    if (!this.model) return;
+    this.view = toViewModel(this.model, this.frameW ?? this.bounds);
+    this.viewBounds = sceneBounds(this.view);
   }
 
   requestRender(): void {
@@ -208,11 +258,12 @@ export class SceneRenderer {
 
   /** Renders now (used by requestRender's frame, and by tests wanting a synchronous frame). */
   render(): void {
-    if (this.lost || !this.model) return;
+    if (this.lost || !this.view) return;
     const target = this.controls.target;
     const d = this.camera.position.distanceTo(target);
-    this.camera.near = Math.max(d * 0.01, Number.MIN_VALUE);
-    this.camera.far = d * 2 + this.bounds.radius * 10;
+    const { near, far } = clipPlanes(d, this.viewBounds.radius);
+    this.camera.near = near;
+    this.camera.far = far;
     this.camera.updateProjectionMatrix();
     this.camera.updateMatrixWorld();
     this.layoutHandles();
@@ -237,7 +288,7 @@ export class SceneRenderer {
     this.onRender({ labels, labelPoints: labels.map((l) => this.project(l.anchor)) });
   }
 
-  /** Canvas-pixel position of a world point. */
+  /** Canvas-pixel position of a point in view units. */
   project(p: V3): ScreenPoint {
     const v = new Vector3(p.x, p.y, p.z).project(this.camera);
     const visible = v.z > -1 && v.z < 1 && Number.isFinite(v.x) && Number.isFinite(v.y);
@@ -248,7 +299,7 @@ export class SceneRenderer {
     };
   }
 
-  /** The pointer's ray through canvas pixel (x, y). */
+  /** The pointer's ray through canvas pixel (x, y), in view units. */
   pointerRay(x: number, y: number): { eye: V3; dir: V3 } {
     this.raycaster.setFromCamera(
       new Vector2((x / this.width) * 2 - 1, 1 - (y / this.height) * 2),
@@ -269,6 +320,7 @@ export class SceneRenderer {
     return { forward: v3(f.x, f.y, f.z), right: v3(r.x, r.y, r.z) };
   }
 
+  /** The scene's bounds in world units (they size the keyboard and drag steps). */
   get sceneBounds(): Bounds {
     return this.bounds;
   }
@@ -283,12 +335,11 @@ export class SceneRenderer {
     this.renderer.dispose();
   }
 
+  /** Places the camera on bounds given in view units. */
   private frame(b: Bounds): void {
     this.framed = b;
     this.userMoved = false;
-    const half = ((FOV / 2) * Math.PI) / 180;
-    const hHalf = Math.atan(Math.tan(half) * this.camera.aspect);
-    const dist = (b.radius / Math.sin(Math.min(half, hHalf))) * 1.12; // a margin for labels
+    const dist = framingDistance(b, FOV, this.camera.aspect);
     const dir = new Vector3(0.85, 0.55, 1.45).normalize();
     const c = new Vector3(b.center.x, b.center.y, b.center.z);
     this.camera.position.copy(c).addScaledVector(dir, dist);
@@ -400,17 +451,21 @@ export class SceneRenderer {
   }
 
   private build(): void {
-    const model = this.model;
-    if (!model) return;
+    const world = this.model;
+    const model = this.view;
+    if (!world || !model) return;
     this.content.clear();
     this.screenSized = [];
     this.tubes = [];
     this.labels = [];
-    const b = this.bounds;
+    const b = this.viewBounds;
     const o = model.origin;
-    const dir = model.direction;
-    const { tBack, tFar } = rayExtent(model, b);
-    const at = (t: number): V3 => add(o, scale(dir, t));
+    // The ray from its unit direction and the view length of one unit of t, both taken from
+    // the world direction: a D far shorter than the scene would underflow in view units.
+    const { u, perT } = viewRay(world.direction, this.frameW ?? this.bounds);
+    const { back, far, tBack, tFar } = rayExtent(o, perT, b);
+    const along = (s: number): V3 => add(o, scale(u ?? v3(0, 0, 0), s));
+    const at = (t: number): V3 => along(t * perT);
     const hasHit = model.markers.some((m) => m.kind === 'hit');
     const style = caseStyle(model.caseName, hasHit, model.kind);
 
@@ -419,12 +474,13 @@ export class SceneRenderer {
     if (model.sphere) this.buildSphere(model);
 
     // The ray: solid for t ≥ 0, dashed for t < 0, the [tMin, tMax] window as a wide band.
-    if (tFar > 0 && isFiniteV(o) && isFiniteV(dir)) {
-      this.tube(o, at(tFar), STATE_COLOURS.ray, 2);
-      this.dashed(at(-tBack), o, STATE_COLOURS.ray, 2, 14);
-      const lo = Math.max(model.tMin, -tBack);
-      const hi = Math.min(model.tMax, tFar);
-      if (lo < hi) this.tube(at(lo), at(hi), TERM_COLOURS.t, 7, 0.3);
+    if (u && far > 0 && isFiniteV(o)) {
+      this.tube(o, along(far), STATE_COLOURS.ray, 2);
+      this.dashed(along(-back), o, STATE_COLOURS.ray, 2, 14);
+      // The window as view lengths along the ray (tMax = ∞ gives ∞, clamped to the far end).
+      const lo = Math.max(model.tMin * perT, -back);
+      const hi = Math.min(model.tMax * perT, far);
+      if (lo < hi) this.tube(along(lo), along(hi), TERM_COLOURS.t, 7, 0.3);
       const wlabel =
         model.tMax === Infinity
           ? `window [${model.tMin === 0 ? '0' : 'tMin'}, ∞)`
@@ -432,18 +488,20 @@ export class SceneRenderer {
       if (lo < hi)
         this.labels.push({
           text: wlabel,
-          anchor: at(lo + (hi - lo) * 0.62),
+          anchor: along(lo + (hi - lo) * 0.62),
           colour: TERM_COLOURS.t,
           cls: 'note',
         });
       else
         this.labels.push({
           text: 'window off view',
-          anchor: at(model.tMin > 0 ? tFar : -tBack),
+          anchor: along(model.tMin > 0 ? far : -back),
           colour: TERM_COLOURS.t,
           cls: 'note',
         });
-      this.buildTicks(model, at, -tBack, tFar, b);
+      // Ticks need t values at both ends of the drawn ray.
+      if (Number.isFinite(tBack) && Number.isFinite(tFar))
+        this.buildTicks(model, u, at, -tBack, tFar, b);
     }
 
     // Hits and roots with their normals; a 'miss' marker's normal is a wrong one (dashed, red).
@@ -491,6 +549,7 @@ export class SceneRenderer {
 
   private buildTicks(
     model: ViewModel,
+    d: V3,
     at: (t: number) => V3,
     lo: number,
     hi: number,
@@ -499,9 +558,8 @@ export class SceneRenderer {
     // Tick bars across the ray in the plane of the camera's up vector, so that their labels
     // sit below the ray on screen (any perpendicular when the ray points straight up).
     const up = this.camera.up;
-    const d = normalize(model.direction);
-    const upPerp = d && normalize(sub(v3(up.x, up.y, up.z), scale(d, dotV(d, up))));
-    const perp = upPerp ?? anyPerpendicular(model.direction);
+    const upPerp = normalize(sub(v3(up.x, up.y, up.z), scale(d, dotV(d, up))));
+    const perp = upPerp ?? anyPerpendicular(d);
     if (!perp || !(hi > lo)) return;
     const ticks = niceTicks(lo, hi, 8);
     const step = niceStep(hi - lo, 8);
@@ -615,9 +673,9 @@ export class SceneRenderer {
     this.handleGroup.clear();
     this.handleMeshes.clear();
     this.handles = [];
-    if (!this.model) return;
+    if (!this.view) return;
     const right = this.cameraAxes().right;
-    this.handles = handlesFor(this.model, this.bounds, right);
+    this.handles = handlesFor(this.view, this.viewBounds, right);
     for (const h of this.handles) {
       const halo = new Mesh(this.geo.ball, this.mat('overlay', PAGE_BACKGROUND));
       const core = new Mesh(this.geo.ball, this.mat('overlay', TERM_COLOURS[h.term]));
@@ -630,9 +688,9 @@ export class SceneRenderer {
 
   /** Places handles from the model and the camera (the radius handle sits on the outline). */
   private layoutHandles(): void {
-    if (!this.model) return;
+    if (!this.view) return;
     const right = this.cameraAxes().right;
-    this.handles = handlesFor(this.model, this.bounds, right);
+    this.handles = handlesFor(this.view, this.viewBounds, right);
     const camPos = this.camera.position;
     const wpp = (2 * Math.tan(((FOV / 2) * Math.PI) / 180)) / this.height;
     this.handleLabels = [];
