@@ -7,8 +7,7 @@
   import SphereSection from './sections/SphereSection.svelte';
   import GeometricSection from './sections/GeometricSection.svelte';
   import PrecisionSection from './sections/PrecisionSection.svelte';
-  import Pixels from './sections/Pixels.svelte';
-  import CodeSection from './sections/CodeSection.svelte';
+  import Later from './components/Later.svelte';
   import CheatSheet from './sections/CheatSheet.svelte';
 
   store.loadFromHash(location.hash);
@@ -34,6 +33,14 @@
 
   const IDS = new Set<string>(TOC.map(([id]) => id));
 
+  // Sections the first render does not need load later (components/later.ts). Sections appear
+  // top to bottom: the preview waits for the precision pair above it, which shares its code.
+  const loadPixels = () =>
+    Promise.all([import('./sections/Pixels.svelte'), import('./views/PrecisionPair.svelte')]).then(
+      ([m]) => m,
+    );
+  const loadCode = () => import('./sections/CodeSection.svelte');
+
   // The section the reader is in decides which summary is announced (see state/ui.svelte.ts).
   function track(e: Event): void {
     const el = e.target instanceof Element ? e.target.closest('section[id]') : null;
@@ -41,6 +48,13 @@
     if (id && IDS.has(id)) ui.active = id as typeof ui.active;
   }
 </script>
+
+{#snippet later(id: string, title: string, mark: (el: Element) => void, failed: string | null)}
+  <section {id} class="section later" aria-labelledby="{id}-title" {@attach mark}>
+    <h2 id="{id}-title">{title}</h2>
+    <p>{failed ? `This section could not be loaded (${failed}).` : 'Loading…'}</p>
+  </section>
+{/snippet}
 
 <a class="skip" href="#ray">Skip to the first section</a>
 <header class="top">
@@ -80,8 +94,16 @@
   <SphereSection />
   <GeometricSection />
   <PrecisionSection />
-  <Pixels />
-  <CodeSection />
+  <Later load={loadPixels} props={{}}>
+    {#snippet placeholder(mark, failed)}
+      {@render later('pixels', '7. From formulas to pixels', mark, failed)}
+    {/snippet}
+  </Later>
+  <Later load={loadCode} props={{}}>
+    {#snippet placeholder(mark, failed)}
+      {@render later('code', '8. The code', mark, failed)}
+    {/snippet}
+  </Later>
   <CheatSheet />
 </main>
 <footer class="foot">
@@ -204,6 +226,9 @@
     border-radius: 0.3rem;
     background: #fff;
     cursor: pointer;
+  }
+  .later {
+    min-height: 40rem;
   }
   .foot {
     border-top: 1px solid var(--border);

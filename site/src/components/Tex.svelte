@@ -1,3 +1,38 @@
+<script module lang="ts">
+  // One ResizeObserver for every formula. It reports after the browser's own layout, so reading
+  // scrollWidth there forces none; reading it right after each katex.render forced one layout
+  // per formula, dozens per edit.
+  // eslint-disable-next-line svelte/prefer-svelte-reactivity -- bookkeeping, read by no template
+  const checks = new Map<Element, () => void>();
+  let observer: ResizeObserver | null = null;
+
+  function watcher(): ResizeObserver {
+    if (!observer) {
+      observer = new ResizeObserver((entries) => {
+        for (const e of entries) checks.get(e.target)?.();
+      });
+      // Fonts arriving widen formulas, not their lines: measure every formula again.
+      document.fonts?.addEventListener('loadingdone', () => {
+        for (const [el, check] of checks) remeasure(el, check);
+      });
+    }
+    return observer;
+  }
+
+  /** Measures `el` after the next layout (a newly observed element is always reported once). */
+  function remeasure(el: Element, check: () => void): void {
+    const o = watcher();
+    checks.set(el, check);
+    o.unobserve(el);
+    o.observe(el);
+  }
+
+  function forget(el: Element): void {
+    checks.delete(el);
+    observer?.unobserve(el);
+  }
+</script>
+
 <script lang="ts">
   // Renders one TeX string with KaTeX into this element (katex.render builds DOM nodes; no
   // innerHTML). Re-renders only when the string changes.
@@ -23,24 +58,14 @@
   // A formula wider than its line scrolls; a scrollable region must be reachable by keyboard.
   let scrolls = $state(false);
 
-  let ro: ResizeObserver | null = null;
-  let check: (() => void) | null = null;
-
-  /** Re-measures when the line resizes and when fonts arrive (they widen the formula, not the line). */
-  function watch(target: HTMLElement): void {
-    if (!check) {
-      const measure = () => (scrolls = target.scrollWidth > target.clientWidth + 1);
-      check = measure;
-      ro = new ResizeObserver(measure);
-      ro.observe(target);
-      document.fonts?.addEventListener('loadingdone', measure);
-    }
-    check();
-  }
+  // The element handed to the shared observer, so the teardown can let it go.
+  let watched: HTMLElement | null = null;
+  const measure = (): void => {
+    if (watched) scrolls = watched.scrollWidth > watched.clientWidth + 1;
+  };
 
   $effect(() => () => {
-    ro?.disconnect();
-    if (check) document.fonts?.removeEventListener('loadingdone', check);
+    if (watched) forget(watched);
   });
 
   $effect(() => {
@@ -56,7 +81,10 @@
         output: 'htmlAndMathml',
       });
       failed = false;
-      if (block || display) watch(target);
+      if (block || display) {
+        watched = target;
+        remeasure(target, measure);
+      }
     } catch (err) {
       if (import.meta.env.DEV) throw err;
       // Production: show the source as plain text rather than a broken formula.

@@ -10,14 +10,16 @@
   import { sphereDerivation } from '../derivation/sphere';
   import { geometricView } from '../derivation/views';
   import { store } from '../state/store.svelte';
+  import { SectionScene } from '../components/sectionScene.svelte';
   import { ui } from '../state/ui.svelte';
 
-  const g = $derived(geometricDerivation(store.current));
-  const sd = $derived(sphereDerivation(store.current));
-  const model = $derived(geometricView(store.current, g, sd));
+  const view = new SectionScene();
+  const g = $derived(geometricDerivation(view.scene));
+  const sd = $derived(sphereDerivation(view.scene));
+  const model = $derived(geometricView(view.scene, g, sd));
 </script>
 
-<section id="geometric" class="section" aria-labelledby="geometric-title">
+<section id="geometric" class="section" {@attach view.track} aria-labelledby="geometric-title">
   <h2 id="geometric-title">5. The geometric view</h2>
   <div class="section-grid">
     <div class="lead">

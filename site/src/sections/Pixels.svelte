@@ -4,11 +4,14 @@
 -->
 <script lang="ts">
   import { store } from '../state/store.svelte';
+  import { SectionScene } from '../components/sectionScene.svelte';
   import Preview from '../views/Preview.svelte';
   import { DEFAULT_OPTIONS, type PreviewOptions } from '../views/preview/frame';
   import { SPAWN_K } from '../views/preview/shading';
   import type { HandlePath, V3 } from '../views/types';
 
+  // The image is the page's heaviest redraw: off screen it waits until the reader comes near.
+  const view = new SectionScene('near');
   let ellipsoid = $state(false);
   let naiveShadow = $state(false);
   let refused: string | null = $state(null);
@@ -24,7 +27,7 @@
   }
 </script>
 
-<section id="pixels" class="section" aria-labelledby="pixels-title">
+<section id="pixels" class="section" {@attach view.track} aria-labelledby="pixels-title">
   <h2 id="pixels-title">7. From formulas to pixels</h2>
   <p class="prose">
     An image is one question per pixel: which surface does the ray through this pixel meet first?
@@ -49,7 +52,7 @@
       <input type="checkbox" bind:checked={ellipsoid} /> the ellipsoid: unit sphere under M
     </label>
   </div>
-  <Preview scene={store.current} {propose} {options} />
+  <Preview scene={view.scene} {propose} {options} />
   {#if refused}<p class="refused" role="alert">{refused}</p>{/if}
   <p class="prose">
     Click any pixel, or focus the image, move with the arrow keys (Shift for bigger steps) and press

@@ -12,10 +12,12 @@
   import { sym } from '../derivation/colors';
   import { fmt } from '../derivation/fmt';
   import { store } from '../state/store.svelte';
+  import { SectionScene } from '../components/sectionScene.svelte';
   import { ui } from '../state/ui.svelte';
 
-  const d = $derived(planeDerivation(store.current));
-  const model = $derived(planeView(store.current, d));
+  const view = new SectionScene();
+  const d = $derived(planeDerivation(view.scene));
+  const model = $derived(planeView(view.scene, d));
   const hit = $derived(d.solved.result.hit);
   // When D·n = 0 (or t overflows), show where the unguarded division would put the hit.
   const unchecked = $derived(
@@ -25,7 +27,7 @@
   );
 </script>
 
-<section id="plane" class="section" aria-labelledby="plane-title">
+<section id="plane" class="section" {@attach view.track} aria-labelledby="plane-title">
   <h2 id="plane-title">2. Ray–plane</h2>
   <div class="section-grid">
     <div class="lead">
@@ -52,8 +54,8 @@
         </p>
       </div>
       <TLine
-        tMin={store.current.range.tMin}
-        tMax={store.current.range.tMax}
+        tMin={view.scene.range.tMin}
+        tMax={view.scene.range.tMax}
         marks={marksOf(model, unchecked)}
         label="The ray's t axis: the range and the plane's t"
       />

@@ -1,6 +1,7 @@
 <script lang="ts">
-  import { onMount } from 'svelte';
-  import PrecisionPair from '../views/PrecisionPair.svelte';
+  import Later from '../components/Later.svelte';
+  import { wanted } from '../components/later';
+  import { SectionScene } from '../components/sectionScene.svelte';
   import NumberField from '../components/NumberField.svelte';
   import PresetButtons from '../components/PresetButtons.svelte';
   import {
@@ -15,18 +16,22 @@
   import { store } from '../state/store.svelte';
   import { ui } from '../state/ui.svelte';
 
+  const view = new SectionScene();
   let oracle: Oracle | null = $state.raw(null);
   let oracleError: string | null = $state(null);
 
-  onMount(() => {
-    // The exact BigInt oracle is only needed here: load it after the page is up.
-    import('../../../vectors/oracle').then(
-      (m) => (oracle = m),
-      (e: unknown) => (oracleError = e instanceof Error ? e.message : String(e)),
-    );
-  });
+  /** The exact BigInt oracle is only needed here: it loads when wanted (components/later.ts). */
+  const loadOracle = (el: Element): void => {
+    wanted(el)
+      .then(() => import('../../../vectors/oracle'))
+      .then(
+        (m) => (oracle = m),
+        (e: unknown) => (oracleError = e instanceof Error ? e.message : String(e)),
+      );
+  };
+  const loadPair = () => import('../views/PrecisionPair.svelte');
 
-  const ps = $derived(precisionScene(store.current));
+  const ps = $derived(precisionScene(view.scene));
   const rows = $derived(precisionTable(ps, oracle));
   const logDistance = $derived(Math.log10(store.current.precision.distance));
 
@@ -48,12 +53,18 @@
     if (!oracle) return 'Loading the exact oracle…';
     if (rows.length === 0) return 'The direction is zero: there is no scene to measure.';
     return bad.length === 0
-      ? `At ${plain(store.current.precision.distance)} radii every variant is within ${CORRECT_ULPS} ulps of the exact t.`
-      : `At ${plain(store.current.precision.distance)} radii: ${bad.map((r) => `${r.variant} ${r.precision} ${VERDICT[r.verdict]}`).join(', ')}.`;
+      ? `At ${plain(view.scene.precision.distance)} radii every variant is within ${CORRECT_ULPS} ulps of the exact t.`
+      : `At ${plain(view.scene.precision.distance)} radii: ${bad.map((r) => `${r.variant} ${r.precision} ${VERDICT[r.verdict]}`).join(', ')}.`;
   });
 </script>
 
-<section id="precision" class="section" aria-labelledby="precision-title">
+<section
+  id="precision"
+  class="section"
+  {@attach view.track}
+  {@attach loadOracle}
+  aria-labelledby="precision-title"
+>
   <h2 id="precision-title">6. Precision</h2>
   <div class="prose">
     <p>
@@ -97,8 +108,8 @@
   <p class="summary" aria-live={ui.active === 'precision' ? 'polite' : 'off'}>{summary}</p>
   {#if oracleError}<p role="alert">The exact oracle failed to load: {oracleError}</p>{/if}
   <p class="caption" id="precision-caption">
-    Your ray and a sphere of radius {plain(store.current.sphere.radius)} at {plain(
-      store.current.precision.distance,
+    Your ray and a sphere of radius {plain(view.scene.sphere.radius)} at {plain(
+      view.scene.precision.distance,
       4,
     )} radii: computed t against the exact t; error in t units and in ulps of the exact t in that precision
   </p>
@@ -149,7 +160,13 @@
     </table>
   </div>
   <h3 class="sub">Seen: the textbook and the RTG formula in float32, one ray per pixel</h3>
-  <PrecisionPair distance={store.current.precision.distance} />
+  <Later load={loadPair} props={{ distance: store.current.precision.distance }}>
+    {#snippet placeholder(mark, failed)}
+      <p class="pair-wait" {@attach mark}>
+        {failed ? `The pair could not be loaded (${failed}).` : 'Loading the pair of images…'}
+      </p>
+    {/snippet}
+  </Later>
   <div class="prose">
     <p>
       The stable roots fix the subtraction −b ± √Δ (the smaller root no longer cancels), but the
@@ -181,6 +198,10 @@
     width: 100%;
     min-height: 2.25rem;
     accent-color: var(--accent);
+  }
+  .pair-wait {
+    min-height: 24rem;
+    color: var(--muted);
   }
   .table-wrap {
     overflow-x: auto;

@@ -11,10 +11,12 @@
   import { sym } from '../derivation/colors';
   import { NUM_SPECS } from '../state/scene';
   import { store } from '../state/store.svelte';
+  import { SectionScene } from '../components/sectionScene.svelte';
   import { ui } from '../state/ui.svelte';
 
-  const d = $derived(rayDerivation(store.current));
-  const model = $derived(rayView(store.current, d.probe));
+  const view = new SectionScene();
+  const d = $derived(rayDerivation(view.scene));
+  const model = $derived(rayView(view.scene, d.probe));
   const sliderMax = $derived(Math.max(10, Math.ceil(Math.abs(store.current.tProbe))));
 
   function onslide(e: Event & { currentTarget: HTMLInputElement }): void {
@@ -22,7 +24,7 @@
   }
 </script>
 
-<section id="ray" class="section" aria-labelledby="ray-title">
+<section id="ray" class="section" {@attach view.track} aria-labelledby="ray-title">
   <h2 id="ray-title">1. What is a ray</h2>
   <div class="section-grid">
     <div class="lead">
@@ -42,8 +44,8 @@
     </div>
     <div class="body">
       <TLine
-        tMin={store.current.range.tMin}
-        tMax={store.current.range.tMax}
+        tMin={view.scene.range.tMin}
+        tMax={view.scene.range.tMax}
         marks={marksOf(model)}
         label="The ray's t axis with the probe point"
       />

@@ -14,17 +14,19 @@
   import { sym } from '../derivation/colors';
   import { NUM_SPECS } from '../state/scene';
   import { store } from '../state/store.svelte';
+  import { SectionScene } from '../components/sectionScene.svelte';
   import { ui } from '../state/ui.svelte';
 
-  const d = $derived(sphereDerivation(store.current));
-  const model = $derived(sphereView(store.current, d));
+  const view = new SectionScene();
+  const d = $derived(sphereDerivation(view.scene));
+  const model = $derived(sphereView(view.scene, d));
   const s = $derived(d.solved);
   const hit = $derived(s.result.hit);
   const roots = $derived(s.valid && s.disc >= 0 ? [s.t0, s.t1] : []);
   const chosenT = $derived(s.result.hit ? s.result.t : null);
 </script>
 
-<section id="sphere" class="section" aria-labelledby="sphere-title">
+<section id="sphere" class="section" {@attach view.track} aria-labelledby="sphere-title">
   <h2 id="sphere-title">4. Ray–sphere</h2>
   <div class="section-grid">
     <div class="lead">
@@ -49,13 +51,13 @@
         b={s.b}
         c={s.c}
         {roots}
-        tMin={store.current.range.tMin}
-        tMax={store.current.range.tMax}
+        tMin={view.scene.range.tMin}
+        tMax={view.scene.range.tMax}
         chosen={chosenT}
       />
       <TLine
-        tMin={store.current.range.tMin}
-        tMax={store.current.range.tMax}
+        tMin={view.scene.range.tMin}
+        tMax={view.scene.range.tMax}
         marks={marksOf(model)}
         label="The ray's t axis: the range and the roots"
       />

@@ -8,14 +8,16 @@
   import { transformView } from '../derivation/views';
   import { sym } from '../derivation/colors';
   import { store } from '../state/store.svelte';
+  import { SectionScene } from '../components/sectionScene.svelte';
   import { ui } from '../state/ui.svelte';
 
-  const d = $derived(transformDerivation(store.current));
-  const model = $derived(transformView(store.current, d));
+  const view = new SectionScene();
+  const d = $derived(transformDerivation(view.scene));
+  const model = $derived(transformView(view.scene, d));
   const hit = $derived(d.plane.hit || d.sphere.hit);
 </script>
 
-<section id="transform" class="section" aria-labelledby="transform-title">
+<section id="transform" class="section" {@attach view.track} aria-labelledby="transform-title">
   <h2 id="transform-title">3. Moving the plane with a matrix</h2>
   <div class="section-grid">
     <div class="lead">
