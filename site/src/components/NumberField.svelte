@@ -82,6 +82,12 @@
     const next = Math.abs(raw) >= 10 ** -d ? Number(raw.toFixed(d)) : raw;
     const clamped = Math.min(spec.max, Math.max(spec.min, next));
     commit(clamped);
+    if (error !== null) return;
+    // Write the field now, while layout is clean: setting a focused input's value later, after
+    // the formulas changed, makes the browser lay out the whole page to place the caret.
+    text = shown(clamped);
+    lastValue = clamped;
+    (e.currentTarget as HTMLInputElement).value = text;
   }
 </script>
 

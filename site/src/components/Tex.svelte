@@ -1,14 +1,16 @@
 <script module lang="ts">
+  import { afterPaint, inAfterPaint } from './afterPaint';
+
   // One ResizeObserver for every formula. It reports after the browser's own layout, so reading
   // scrollWidth there forces none; reading it right after each katex.render forced one layout
   // per formula, dozens per edit.
   // eslint-disable-next-line svelte/prefer-svelte-reactivity -- bookkeeping, read by no template
   const checks = new Map<Element, () => void>();
-  let observer: ResizeObserver | null = null;
+  let sizes: ResizeObserver | null = null;
 
-  function watcher(): ResizeObserver {
-    if (!observer) {
-      observer = new ResizeObserver((entries) => {
+  function sizeWatcher(): ResizeObserver {
+    if (!sizes) {
+      sizes = new ResizeObserver((entries) => {
         for (const e of entries) checks.get(e.target)?.();
       });
       // Fonts arriving widen formulas, not their lines: measure every formula again.
@@ -16,26 +18,45 @@
         for (const [el, check] of checks) remeasure(el, check);
       });
     }
-    return observer;
+    return sizes;
   }
 
   /** Measures `el` after the next layout (a newly observed element is always reported once). */
   function remeasure(el: Element, check: () => void): void {
-    const o = watcher();
+    const o = sizeWatcher();
     checks.set(el, check);
     o.unobserve(el);
     o.observe(el);
   }
 
+  // Formulas farther than half a screen from the viewport: an edit re-typesets them after the
+  // paint. Until the observer first reports, a formula counts as near (typeset at once).
+  const far = new WeakSet<Element>();
+  let nearness: IntersectionObserver | null = null;
+
+  function nearWatcher(): IntersectionObserver {
+    nearness ??= new IntersectionObserver(
+      (entries) => {
+        for (const e of entries) {
+          if (e.isIntersecting) far.delete(e.target);
+          else far.add(e.target);
+        }
+      },
+      { rootMargin: '50% 0px' },
+    );
+    return nearness;
+  }
+
   function forget(el: Element): void {
     checks.delete(el);
-    observer?.unobserve(el);
+    sizes?.unobserve(el);
+    nearness?.unobserve(el);
   }
 </script>
 
 <script lang="ts">
   // Renders one TeX string with KaTeX into this element (katex.render builds DOM nodes; no
-  // innerHTML). Re-renders only when the string changes.
+  // innerHTML). Re-renders only when the string changes; off screen, after the paint.
   import katex from 'katex';
 
   let {
@@ -58,19 +79,12 @@
   // A formula wider than its line scrolls; a scrollable region must be reachable by keyboard.
   let scrolls = $state(false);
 
-  // The element handed to the shared observer, so the teardown can let it go.
-  let watched: HTMLElement | null = null;
   const measure = (): void => {
-    if (watched) scrolls = watched.scrollWidth > watched.clientWidth + 1;
+    if (el) scrolls = el.scrollWidth > el.clientWidth + 1;
   };
 
-  $effect(() => () => {
-    if (watched) forget(watched);
-  });
-
-  $effect(() => {
-    const target = el;
-    if (!target || tex === rendered) return;
+  function typeset(target: HTMLElement): void {
+    if (tex === rendered) return;
     rendered = tex;
     try {
       katex.render(block ? `\\displaystyle ${tex}` : tex, target, {
@@ -81,16 +95,33 @@
         output: 'htmlAndMathml',
       });
       failed = false;
-      if (block || display) {
-        watched = target;
-        remeasure(target, measure);
-      }
+      if (block || display) remeasure(target, measure);
     } catch (err) {
       if (import.meta.env.DEV) throw err;
       // Production: show the source as plain text rather than a broken formula.
       target.textContent = tex;
       failed = true;
     }
+  }
+
+  const catchUp = (): void => {
+    if (el) typeset(el);
+  };
+
+  $effect(() => {
+    const target = el;
+    if (!target) return;
+    nearWatcher().observe(target);
+    return () => forget(target);
+  });
+
+  $effect(() => {
+    const target = el;
+    if (!target || tex === rendered) return;
+    void block;
+    void display;
+    if (far.has(target) && !inAfterPaint()) afterPaint(catchUp);
+    else typeset(target);
   });
 </script>
 

@@ -1,31 +1,14 @@
 // The scene as one section shows it. While the section is on or near the screen it is
 // store.current, recomputed in the same flush as the input. Off screen the section keeps the
-// scene it last showed, so an edit pays only for what the reader can see; it catches up in one
-// task right after the next paint (or never, for `follow: 'near'`, until it comes near).
+// scene it last showed, so an edit pays only for what the reader can see; it catches up right
+// after the next paint (afterPaint.ts), or, for `follow: 'near'`, only once it comes near.
 import { untrack } from 'svelte';
 import { store } from '../state/store.svelte';
+import { afterPaint } from './afterPaint';
 import type { Scene } from '../state/scene';
 
 /** How far outside the viewport a section still counts as near (it is typeset before it shows). */
 const NEAR_MARGIN = '50% 0px';
-
-// eslint-disable-next-line svelte/prefer-svelte-reactivity -- a queue, read by no template
-const behind = new Set<SectionScene>();
-let pending = false;
-
-/** Runs the catch-up once, after the frame that shows the input has been painted. */
-function catchUpAfterPaint(): void {
-  if (pending) return;
-  pending = true;
-  requestAnimationFrame(() =>
-    setTimeout(() => {
-      pending = false;
-      const all = [...behind];
-      behind.clear();
-      for (const s of all) s.catchUp();
-    }, 0),
-  );
-}
 
 export class SectionScene {
   // Near until the observer first reports, so the first render shows the real scene everywhere.
@@ -45,10 +28,7 @@ export class SectionScene {
     $effect(() => {
       if (this.#near || this.#follow === 'near') return;
       // Off screen: only this effect reads the scene, and a change queues the catch-up.
-      if (store.current !== untrack(() => this.#held)) {
-        behind.add(this);
-        catchUpAfterPaint();
-      }
+      if (store.current !== untrack(() => this.#held)) afterPaint(this.catchUp);
     });
   }
 
@@ -64,14 +44,11 @@ export class SectionScene {
       { rootMargin: NEAR_MARGIN },
     );
     io.observe(el);
-    return () => {
-      io.disconnect();
-      behind.delete(this);
-    };
+    return () => io.disconnect();
   };
 
   /** Shows the current scene now (the after-paint task calls this). */
-  catchUp(): void {
+  catchUp = (): void => {
     if (!this.#near) this.#held = store.current;
-  }
+  };
 }

@@ -1,0 +1,43 @@
+// Work an input need not wait for: what is off screen. It runs in one task right after the
+// frame that shows the input has been painted, so the reader sees the change first and every
+// part of the page is current a frame later. Jobs queued while it runs (a section that caught
+// up re-typesets its formulas) run in the same task.
+import { flushSync } from 'svelte';
+
+const queue = new Set<() => void>();
+let scheduled = false;
+let running = false;
+
+/** Queues `job` (once, however often it is queued before it runs). */
+export function afterPaint(job: () => void): void {
+  queue.add(job);
+  if (scheduled || running) return;
+  scheduled = true;
+  // rAF runs before this frame's paint; a task posted from it runs after the paint.
+  requestAnimationFrame(() => setTimeout(run, 0));
+}
+
+/** True inside the after-paint task: work done there is already off the input's path. */
+export function inAfterPaint(): boolean {
+  return running;
+}
+
+function run(): void {
+  scheduled = false;
+  running = true;
+  try {
+    // Bounded: a job that keeps queueing itself waits for the next frame instead of looping.
+    for (let round = 0; round < 4 && queue.size > 0; round++) {
+      const jobs = [...queue];
+      queue.clear();
+      for (const job of jobs) job();
+      flushSync();
+    }
+  } finally {
+    running = false;
+  }
+  if (queue.size > 0) {
+    scheduled = true;
+    requestAnimationFrame(() => setTimeout(run, 0));
+  }
+}
