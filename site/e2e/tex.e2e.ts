@@ -16,9 +16,9 @@ import {
 } from './harness';
 import { sceneArb, sceneWith } from './arbitraries';
 
-// A fixed default keeps CI deterministic; E2E_SEED=<n> explores (seed 1850611136 finds a plane view
-// that draws no handles for a scene of subnormal magnitudes: an open bug, see issue notes).
-const SEED = Number(process.env.E2E_SEED ?? 20261213);
+// A new seed each run, printed below; E2E_SEED=<n> replays one. (Seed 1850611136 found the
+// plane view that drew no handles for a subnormal plane normal: fixed in the view's units.)
+const SEED = Number(process.env.E2E_SEED ?? Math.floor(Math.random() * 2 ** 31));
 
 let server: Server;
 let browser: Browser;

@@ -25,9 +25,9 @@ import { pageMismatches } from './expected';
 import { sceneArb } from './arbitraries';
 import { field, sameScene, sceneFromFields, sceneFromUrl, waitForHashChange } from './page';
 
-// A fixed default keeps CI deterministic; E2E_SEED=<n> explores (seed 1850611136 finds a plane view
-// that draws no handles for a scene of subnormal magnitudes: an open bug, see issue notes).
-const SEED = Number(process.env.E2E_SEED ?? 20261213);
+// A new seed each run, printed below; E2E_SEED=<n> replays one. (Seed 1850611136 found the
+// plane view that drew no handles for a subnormal plane normal: fixed in the view's units.)
+const SEED = Number(process.env.E2E_SEED ?? Math.floor(Math.random() * 2 ** 31));
 const FUZZ_RUNS = 10_000;
 const NAVIGATIONS = Number(process.env.E2E_URL_NAVIGATIONS ?? 200);
 // Text that only a hostile link contains: it must never appear in a notice or the page.

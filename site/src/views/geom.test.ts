@@ -27,6 +27,7 @@ import {
   stepsFor,
   sub,
   toView,
+  toViewBounds,
   toViewModel,
   transformPoint,
   v3,
@@ -297,8 +298,9 @@ function planeModel(o: Vec3, d: Vec3, p: Vec3, n: Vec3): ViewModel {
  * mapped to view units, framed as SceneRenderer.frame does, and projected by three.js.
  */
 function handleNdc(model: ViewModel, aspect = 4 / 3): Array<{ id: string; p: Vector3 }> {
-  const vm = toViewModel(model, sceneBounds(model));
-  const b = sceneBounds(vm);
+  const wb = sceneBounds(model);
+  const vm = toViewModel(model, wb);
+  const b = toViewBounds(wb, wb);
   const cam = new PerspectiveCamera(40, aspect);
   const dist = framingDistance(b, 40, aspect);
   const dir = new Vector3(0.85, 0.55, 1.45).normalize();
@@ -370,6 +372,30 @@ describe('the view frame (scenes of any magnitude are drawn in units near 1)', (
       }),
       { seed, numRuns: 400 },
     );
+  });
+
+  // Found by urls.e2e.ts seed 1850611136 too: O + D rounds to O in world units (|D| ≈ 1e-298
+  // beside |O| ≈ 1e4), so the world bounds fall back to a radius of |O|/1000; in view units the
+  // two differ by 1e-299, and bounds recomputed there framed the camera on nothing.
+  it('frames the ray view of a D far shorter than O with O, the tip of D and the probe on screen', () => {
+    const o = v3(-3.721198365414719e-118, -5434, -9993);
+    const d = v3(-5.677706692752053e-306, -6e-323, 1.5955033303765473e-298);
+    const m: ViewModel = {
+      kind: 'ray',
+      origin: o,
+      direction: d,
+      tMin: 0,
+      tMax: Infinity,
+      markers: [{ t: -9, point: o, label: 't = -9', kind: 'probe' }],
+      caseName: 'behind the origin',
+    };
+    const hs = handleNdc(m);
+    expect(hs.map((h) => h.id)).toEqual(['O', 'D', 'probe']);
+    for (const h of hs) expect(onScreen(h.p, 1.001), `${h.id} at ${h.p.toArray()}`).toBe(true);
+    expect(toViewBounds(sceneBounds(m), sceneBounds(m))).toEqual({
+      center: v3(0, 0, 0),
+      radius: 1,
+    });
   });
 
   it('maps points into view units and back', () => {

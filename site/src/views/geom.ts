@@ -144,6 +144,15 @@ export function toView(p: V3, f: ViewFrame): V3 {
   );
 }
 
+/**
+ * World bounds in view units. Not sceneBounds of the view's model: points that coincide in
+ * world units (O and O + D for a tiny D) may not in view units, and the view must keep the
+ * world's scale.
+ */
+export function toViewBounds(b: Bounds, f: ViewFrame): Bounds {
+  return { center: toView(b.center, f), radius: b.radius / f.radius };
+}
+
 /** A view point back in world units (the inverse of toView). */
 export function fromView(p: V3, f: ViewFrame): V3 {
   const r = f.radius;

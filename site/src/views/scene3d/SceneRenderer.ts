@@ -58,6 +58,7 @@ import {
   scale,
   sceneBounds,
   sub,
+  toViewBounds,
   toViewModel,
   v3,
   viewRay,
@@ -244,8 +245,9 @@ export class SceneRenderer {
 
   private toView(): void {
     if (!this.model) return;
-    this.view = toViewModel(this.model, this.frameW ?? this.bounds);
-    this.viewBounds = sceneBounds(this.view);
+    const f = this.frameW ?? this.bounds;
+    this.view = toViewModel(this.model, f);
+    this.viewBounds = toViewBounds(this.bounds, f);
   }
 
   requestRender(): void {
