@@ -13,16 +13,21 @@
 // return false, and comparisons with NaN may be folded away), so finiteness is decided on the
 // IEEE bit pattern with floatBitsToUint, which the compiler cannot reorder or fold.
 //
-// Scale: where a magnitude is outside [2^-30, 2^30], a kernel first scales its vectors by
-// exact powers of two (built from exponent bits, since GLSL ES 3.00 has no ldexp and exp2 is
-// not required to be exact), so squares and dot products neither overflow nor underflow for
-// any finite float32 input. The scaling is exact, so it changes no bit where it is skipped —
-// the same rule as the library's float32 kernels.
+// Scale: each kernel multiplies its vectors by exact powers of two that bring their largest
+// components near 1 (built from exponent bits, since GLSL ES 3.00 has no ldexp and exp2 is not
+// required to be exact), so squares and dot products neither overflow nor underflow for any
+// finite float32 input. The library's float32 kernels scale only outside [2^-30, 2^30]; this
+// port scales always, because deciding costs more than multiplying on a SIMD CPU rasteriser
+// (SwiftShader: about a sixth of the preview's frame). A power of two changes no bit of a sum,
+// product, quotient or square root that stays a normal float, so the two rules can differ only
+// where an intermediate is subnormal under one of them (the vectors pass either way).
 //
 // Shape: each kernel computes every quantity and decides the reason once, at the end, with
 // selects instead of early returns. GPUs (and SwiftShader, the CPU rasteriser the tests use)
 // run both sides of a branch that differs between neighbouring pixels, and merging a struct at
 // every early return costs more than the arithmetic; a straight line is several times faster.
+// SwiftShader runs both sides of every branch, uniform or not, so a test in an `if` saves
+// nothing there: only arithmetic that is not written is free.
 
 // Reason codes, in the order of vectors/README.md (0 is a hit).
 const int RAYHIT_HIT = 0;
@@ -54,17 +59,28 @@ RayHit rayhitResult(int reason, float t, vec3 normal, vec3 d) {
   return RayHit(hit, hit ? t : 0.0, n, hit && dot(d, n) < 0.0, reason);
 }
 
+const uint RAYHIT_EXP_BITS = 0x7f800000u;
+
 // True unless x is NaN or ±Infinity (exponent bits all ones).
 bool rayhitIsFinite(float x) {
-  return (floatBitsToUint(x) & 0x7f800000u) != 0x7f800000u;
+  return (floatBitsToUint(x) & RAYHIT_EXP_BITS) != RAYHIT_EXP_BITS;
 }
 
 bool rayhitIsNaN(float x) {
-  return (floatBitsToUint(x) & 0x7fffffffu) > 0x7f800000u;
+  return (floatBitsToUint(x) & 0x7fffffffu) > RAYHIT_EXP_BITS;
 }
 
-bool rayhitIsFinite3(vec3 v) {
-  return all(notEqual(floatBitsToUint(v) & 0x7f800000u, uvec3(0x7f800000u)));
+// The largest |component| of v as IEEE bits: one pass gives the magnitude the scaling needs
+// and finiteness (for non-negative floats the bit order is the numeric order, and NaN and ±∞
+// are the patterns from RAYHIT_EXP_BITS up).
+uint rayhitMaxAbsBits(vec3 v) {
+  uvec3 b = floatBitsToUint(v) & 0x7fffffffu;
+  return max(b.x, max(b.y, b.z));
+}
+
+// True when every rayhitMaxAbsBits value folded into m (with max) was finite.
+bool rayhitFiniteBits(uint m) {
+  return m < RAYHIT_EXP_BITS;
 }
 
 // A closed range is valid unless an end is NaN or tMin > tMax (infinite ends are allowed).
@@ -72,30 +88,20 @@ bool rayhitRangeValid(float tMin, float tMax) {
   return !rayhitIsNaN(tMin) && !rayhitIsNaN(tMax) && tMin <= tMax;
 }
 
-float rayhitMaxAbs(vec3 v) {
-  vec3 a = abs(v);
-  return max(a.x, max(a.y, a.z));
+// The exponent field of the magnitude with bits m, clamped to [1, 253] so that 2^e and 2^-e
+// are both normal floats (a zero or subnormal m scales like the smallest normal).
+uint rayhitExponentBits(uint m) {
+  return clamp(m & RAYHIT_EXP_BITS, 0x00800000u, 0x7e800000u);
 }
 
-// Whether a magnitude m ≥ 0 is outside [2^-30, 2^30], where products of up to four such
-// numbers could leave the float range.
-bool rayhitNeedsScale(float m) {
-  return m > 1073741824.0 || m < 9.313225746154785e-10;
+// The exact power of two s with m·s in [2^-2, 2) (up to the clamp), and its inverse, so that
+// s · inverse = 1 exactly.
+float rayhitScaleFor(uint m) {
+  return uintBitsToFloat(0x7f000000u - rayhitExponentBits(m));
 }
 
-// m's binary exponent field, clamped to [1, 253] so that 2^e and 2^-e are both normal floats.
-uint rayhitExponentBits(float m) {
-  return clamp(floatBitsToUint(m) & 0x7f800000u, 0x00800000u, 0x7e800000u);
-}
-
-// The exact power of two s that brings m near 1 when m needs scaling (m·s in [2^-2, 2) up to
-// the clamp), else 1; and its inverse, so that s · inverse = 1 exactly.
-float rayhitScaleFor(float m) {
-  return rayhitNeedsScale(m) ? uintBitsToFloat(0x7f000000u - rayhitExponentBits(m)) : 1.0;
-}
-
-float rayhitUnscaleFor(float m) {
-  return rayhitNeedsScale(m) ? uintBitsToFloat(rayhitExponentBits(m)) : 1.0;
+float rayhitUnscaleFor(uint m) {
+  return uintBitsToFloat(rayhitExponentBits(m));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -104,14 +110,14 @@ float rayhitUnscaleFor(float m) {
 
 RayHit rayhitIntersectPlane(vec3 o, vec3 d, vec3 p0, vec3 n, float tMin, float tMax) {
   vec3 w = p0 - o;
-  float dMax = rayhitMaxAbs(d);
-  float nMax = rayhitMaxAbs(n);
-  float wMax = rayhitMaxAbs(w);
-  bool valid = rayhitIsFinite3(o) && rayhitIsFinite3(d) && rayhitIsFinite3(p0) &&
-               rayhitIsFinite3(n) && rayhitIsFinite3(w) && rayhitRangeValid(tMin, tMax) &&
-               dMax != 0.0 && nMax != 0.0;
-  // Exact power-of-two scales bring d, n and w near 1 where needed (w = 0, the origin at P0,
-  // stays 0, so numer = 0 and t = 0).
+  uint dMax = rayhitMaxAbsBits(d);
+  uint nMax = rayhitMaxAbsBits(n);
+  uint wMax = rayhitMaxAbsBits(w);
+  uint allMax = max(max(rayhitMaxAbsBits(o), rayhitMaxAbsBits(p0)), max(max(dMax, nMax), wMax));
+  bool valid = rayhitFiniteBits(allMax) && rayhitRangeValid(tMin, tMax) && dMax != 0u &&
+               nMax != 0u;
+  // Exact power-of-two scales bring d, n and w near 1 (w = 0, the origin at P0, stays 0, so
+  // numer = 0 and t = 0).
   float sD = rayhitScaleFor(dMax);
   vec3 ns = n * rayhitScaleFor(nMax);
   float denom = dot(ns, d * sD);
@@ -145,15 +151,17 @@ struct RayhitSphereInput {
 
 RayhitSphereInput rayhitSphereInput(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
   vec3 l = o - c;
-  float dMax = rayhitMaxAbs(d);
-  float mL = max(rayhitMaxAbs(l), r);
-  bool valid = rayhitIsFinite3(o) && rayhitIsFinite3(d) && rayhitIsFinite3(c) &&
-               rayhitIsFinite(r) && r > 0.0 && rayhitIsFinite3(l) &&
-               rayhitRangeValid(tMin, tMax) && dMax != 0.0;
+  uint dMax = rayhitMaxAbsBits(d);
+  uint rBits = floatBitsToUint(r);
+  uint lMax = max(rayhitMaxAbsBits(l), rBits); // the magnitude L and r share
+  uint allMax = max(max(rayhitMaxAbsBits(o), rayhitMaxAbsBits(c)), max(dMax, lMax));
+  // rBits − 1 < 0x7f7fffff: r is a positive finite float (not ±0, negative, ∞ or NaN).
+  bool valid = rayhitFiniteBits(allMax) && rBits - 1u < 0x7f7fffffu &&
+               rayhitRangeValid(tMin, tMax) && dMax != 0u;
   // One scale for L and r (they share units), another for D: t = ts · 2^eL · 2^-eD.
-  float sL = rayhitScaleFor(mL);
+  float sL = rayhitScaleFor(lMax);
   float sD = rayhitScaleFor(dMax);
-  return RayhitSphereInput(valid, l * sL, d * sD, r * sL, rayhitUnscaleFor(mL) * sD);
+  return RayhitSphereInput(valid, l * sL, d * sD, r * sL, rayhitUnscaleFor(lMax) * sD);
 }
 
 // The smallest root of the ordered scaled roots in [tMin, tMax], or why there is none; the

@@ -44,6 +44,15 @@ export interface Frame {
   readonly naiveShadow: boolean;
   readonly variant: 0 | 1;
   readonly shadows: boolean;
+  /**
+   * Whether shadow rays must be tested against the plane. False when no ray can find the plane
+   * in range (see planeCanShadow), so the shader leaves that kernel out: on SwiftShader, which
+   * runs every branch, a test that is not written is the only one that costs nothing.
+   */
+  readonly shadowPlane: boolean;
+  /** |E| and ‖Δx‖ (a pixel's size at depth 1), constant over the image. */
+  readonly eyeLength: number;
+  readonly pixelSize: number;
 }
 
 /** Unit direction towards the (directional) light: above, to the front right. */
@@ -55,6 +64,38 @@ function normalizeConst(v: V): V {
 }
 
 const IDENTITY = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+
+/**
+ * Whether a shadow ray towards `light` from a point of the scene can hit the plane. A point on
+ * the plane cannot be shadowed by the plane (the spawn tMin leaves its own surface, and a
+ * plane is flat); a point of the sphere (or of the ellipsoid, inside its bounding sphere:
+ * centre, largest semi-axis) can only when it is not on the light's side of the plane, since
+ * from the light's side the ray moves away and its plane t is negative. So the plane can be
+ * left out when the whole bounding sphere is on the light's side by a margin far above float32
+ * rounding of the scene's size. A ray parallel to the plane never hits it. With tMin = 0 (the
+ * naive shadow) the plane's own acne is the point, so it is always tested; so it is for the
+ * textbook formula, whose far-sphere hit points can be anywhere.
+ */
+export function planeCanShadow(
+  plane: { readonly point: V; readonly normal: V },
+  bound: { readonly center: V; readonly radius: number },
+  light: V,
+  naiveShadow: boolean,
+  textbook = false,
+): boolean {
+  if (naiveShadow || textbook) return true;
+  const n = plane.normal;
+  const nLen = Math.hypot(n.x, n.y, n.z);
+  const nDotL = (n.x * light.x + n.y * light.y + n.z * light.z) / nLen;
+  if (nDotL === 0) return false;
+  const c = bound.center;
+  const q = plane.point;
+  const side = ((c.x - q.x) * n.x + (c.y - q.y) * n.y + (c.z - q.z) * n.z) / nLen;
+  const size = Math.hypot(c.x, c.y, c.z) + Math.hypot(q.x, q.y, q.z) + bound.radius;
+  const margin = bound.radius + 1e-4 * size;
+  const lightSide = nDotL > 0 ? side > margin : side < -margin;
+  return !(lightSide && Number.isFinite(side));
+}
 
 /**
  * The frame for a scene; `error` says why the requested shape could not be used (a singular
@@ -70,6 +111,7 @@ export function frameFor(
   let error: string | null = null;
   const c = scene.sphere.center;
   let sphereScale = Math.hypot(c.x, c.y, c.z) + scene.sphere.radius;
+  let bound: { center: V; radius: number } = scene.sphere;
   if (options.shape === 'ellipsoid') {
     const m = mat4Compose(scene.transform.translate, scene.transform.rotate, scene.transform.scale);
     const inv = mat4Invert(m);
@@ -80,11 +122,13 @@ export function frameFor(
       // The ellipsoid's centre is M's translation; its largest semi-axis the longest column.
       const col = (j: number): number =>
         Math.hypot(m[j * 4] as number, m[j * 4 + 1] as number, m[j * 4 + 2] as number);
-      sphereScale =
-        Math.hypot(m[12] as number, m[13] as number, m[14] as number) +
-        Math.max(col(0), col(1), col(2));
+      const translate = { x: m[12] as number, y: m[13] as number, z: m[14] as number };
+      bound = { center: translate, radius: Math.max(col(0), col(1), col(2)) };
+      sphereScale = Math.hypot(translate.x, translate.y, translate.z) + bound.radius;
     }
   }
+  const plane = options.showPlane ? scene.plane : null;
+  const b = basis;
   return {
     frame: {
       basis,
@@ -92,13 +136,19 @@ export function frameFor(
       center: scene.sphere.center,
       radius: scene.sphere.radius,
       worldToObject,
-      plane: options.showPlane ? scene.plane : null,
+      plane,
       light: LIGHT,
       sphereScale,
       planeScale: Math.hypot(scene.plane.point.x, scene.plane.point.y, scene.plane.point.z),
       naiveShadow: options.naiveShadow,
       variant: options.variant === 'textbook' ? 1 : 0,
       shadows: options.shadows,
+      shadowPlane:
+        plane !== null &&
+        options.shadows &&
+        planeCanShadow(plane, bound, LIGHT, options.naiveShadow, options.variant === 'textbook'),
+      eyeLength: Math.hypot(b.eye.x, b.eye.y, b.eye.z),
+      pixelSize: Math.hypot(b.dx.x, b.dx.y, b.dx.z),
     },
     error,
   };

@@ -16,6 +16,8 @@ export interface DataImage {
 interface Program {
   readonly program: WebGLProgram;
   readonly uniforms: ReadonlyMap<string, WebGLUniformLocation>;
+  /** The frame whose uniforms this program holds (uniforms are per program in GL). */
+  frame: Frame | null;
 }
 
 const UNIFORMS = [
@@ -31,6 +33,8 @@ const UNIFORMS = [
   'uLight',
   'uSphereScale',
   'uPlaneScale',
+  'uEyeLength',
+  'uPixelSize',
 ] as const;
 
 function keyOf(f: Frame, kind: 'colour' | 'data'): ProgramKey {
@@ -41,6 +45,7 @@ function keyOf(f: Frame, kind: 'colour' | 'data'): ProgramKey {
     plane: f.plane !== null,
     shadows: f.shadows,
     naiveShadow: f.naiveShadow,
+    shadowPlane: f.shadowPlane,
   };
 }
 
@@ -73,7 +78,7 @@ function link(gl: WebGL2RenderingContext, fragment: string): Program {
     const loc = gl.getUniformLocation(program, name);
     if (loc) uniforms.set(name, loc);
   }
-  return { program, uniforms };
+  return { program, uniforms, frame: null };
 }
 
 /** Creates a WebGL2 context on the canvas, or null where WebGL2 is unavailable. */
@@ -97,6 +102,9 @@ export class GpuRenderer {
   readonly gl: WebGL2RenderingContext;
   #programs = new Map<string, Program>();
   #vao: WebGLVertexArrayObject | null;
+  /** GL state this renderer set last (it owns the context), so a redraw does not repeat it. */
+  #used: Program | null = null;
+  #viewport: Frame['basis'] | null = null;
 
   /**
    * Compiles the default program at once, so a driver that cannot compile the kernels is
@@ -105,10 +113,19 @@ export class GpuRenderer {
   constructor(gl: WebGL2RenderingContext, first?: Frame) {
     this.gl = gl;
     this.#vao = gl.createVertexArray();
+    gl.bindVertexArray(this.#vao);
     this.#program(
       first
         ? keyOf(first, 'colour')
-        : { kind: 'colour', shape: 0, variant: 0, plane: true, shadows: true, naiveShadow: false },
+        : {
+            kind: 'colour',
+            shape: 0,
+            variant: 0,
+            plane: true,
+            shadows: true,
+            naiveShadow: false,
+            shadowPlane: false,
+          },
     );
   }
 
@@ -124,6 +141,10 @@ export class GpuRenderer {
   }
 
   #setUniforms(p: Program, f: Frame): void {
+    // A frame is immutable and rebuilt on every change, so the same object means the same
+    // values: a redraw (resize of the buffer, a data readback) uploads nothing.
+    if (p.frame === f) return;
+    p.frame = f;
     const gl = this.gl;
     const u = (name: (typeof UNIFORMS)[number]): WebGLUniformLocation | null =>
       p.uniforms.get(name) ?? null;
@@ -141,13 +162,20 @@ export class GpuRenderer {
     gl.uniform3f(u('uLight'), f.light.x, f.light.y, f.light.z);
     gl.uniform1f(u('uSphereScale'), f.sphereScale);
     gl.uniform1f(u('uPlaneScale'), f.planeScale);
+    gl.uniform1f(u('uEyeLength'), f.eyeLength);
+    gl.uniform1f(u('uPixelSize'), f.pixelSize);
   }
 
   #draw(p: Program, f: Frame): void {
     const gl = this.gl;
-    gl.viewport(0, 0, f.basis.width, f.basis.height);
-    gl.useProgram(p.program);
-    gl.bindVertexArray(this.#vao);
+    if (this.#viewport !== f.basis) {
+      gl.viewport(0, 0, f.basis.width, f.basis.height);
+      this.#viewport = f.basis;
+    }
+    if (this.#used !== p) {
+      gl.useProgram(p.program);
+      this.#used = p;
+    }
     this.#setUniforms(p, f);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
   }

@@ -1,6 +1,7 @@
 // The preview's pure parts: the camera's pixel → ray, the CPU renderer against the library
 // called ray by ray, the shadow rule, and the precision pair's counting.
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
 import {
   intersectRayPlane,
   intersectRaySphere,
@@ -16,11 +17,12 @@ import {
   sphereFramingCamera,
 } from './camera';
 import { renderBand } from './cpu';
-import { DEFAULT_OPTIONS, frameFor } from './frame';
+import { DEFAULT_OPTIONS, frameFor, LIGHT, planeCanShadow } from './frame';
 import { countWrong, emulatedImage, pairScene, referenceImage, shaderRays } from './precision';
 import { PRIM_NONE, PRIM_PLANE, PRIM_SPHERE, spawnTMin, ulp32 } from './shading';
 
 const DEFAULT_CAMERA = cameraForScene(DEFAULT_SCENE);
+const seed = Number(process.env.FC_SEED ?? Date.now() % 2 ** 31);
 
 describe('camera: pixel → ray', () => {
   it('frames the sphere as the 3D views do, whatever the ray', () => {
@@ -170,6 +172,84 @@ describe('shadow rays start at the library’s secondary-ray tMin', () => {
     expect(ulp32(2)).toBe(2 ** -22);
     expect(ulp32(1000)).toBe(2 ** (9 - 23));
     expect(spawnTMin(10, 0.5)).toBe((64 * 2 ** (3 - 23)) / 0.5);
+  });
+});
+
+describe('shadow rays leave the plane out only where it cannot be hit', () => {
+  const v = (x: number, y: number, z: number) => ({ x, y, z });
+  const plane = { point: v(0, -0.5, 0), normal: v(0.25, 1, 0) };
+
+  it('says which side of the plane the sphere is on, with the light', () => {
+    expect(planeCanShadow(plane, DEFAULT_SCENE.sphere, LIGHT, false)).toBe(false);
+    // Below the plane (the light is above it), cutting it, or with tMin = 0 or the textbook
+    // formula: the plane stays in.
+    expect(planeCanShadow(plane, { center: v(0, -3, 0), radius: 1 }, LIGHT, false)).toBe(true);
+    expect(planeCanShadow(plane, { center: v(0, 0, 0), radius: 1 }, LIGHT, false)).toBe(true);
+    expect(planeCanShadow(plane, DEFAULT_SCENE.sphere, LIGHT, true)).toBe(true);
+    expect(planeCanShadow(plane, DEFAULT_SCENE.sphere, LIGHT, false, true)).toBe(true);
+    // A light from below the plane: now the sphere below it is on the light's side.
+    const under = { x: -LIGHT.x, y: -LIGHT.y, z: -LIGHT.z };
+    expect(planeCanShadow(plane, { center: v(0, -3, 0), radius: 1 }, under, false)).toBe(false);
+    expect(planeCanShadow(plane, DEFAULT_SCENE.sphere, under, false)).toBe(true);
+    expect(
+      frameFor(DEFAULT_SCENE, pixelBasis(DEFAULT_CAMERA, 4, 4), DEFAULT_OPTIONS).frame,
+    ).toMatchObject({ shadowPlane: false, shadows: true });
+  });
+
+  it('where it is left out, no shadow ray of a seen point finds the plane (property)', () => {
+    console.log(`plane shadow culling property: seed ${seed} (rerun with FC_SEED=${seed})`);
+    const coord = fc.double({ min: -4, max: 4, noNaN: true });
+    let culled = 0;
+    fc.assert(
+      fc.property(
+        fc.record({
+          center: fc.record({ x: coord, y: coord, z: coord }),
+          radius: fc.double({ min: 0.05, max: 3, noNaN: true }),
+          normal: fc
+            .record({ x: coord, y: coord, z: coord })
+            .filter((n) => Math.hypot(n.x, n.y, n.z) > 1e-3),
+          point: fc.record({ x: coord, y: coord, z: coord }),
+        }),
+        ({ center, radius, normal, point }) => {
+          const sphere = { center, radius };
+          const pl = { point, normal };
+          if (planeCanShadow(pl, sphere, LIGHT, false)) return;
+          culled++;
+          const scene = { ...DEFAULT_SCENE, sphere, plane: pl };
+          const basis = pixelBasis(cameraForScene(scene), 40, 25);
+          const eyeLen = Math.hypot(basis.eye.x, basis.eye.y, basis.eye.z);
+          const planeScale = Math.hypot(point.x, point.y, point.z);
+          for (let row = 0; row < 25; row++) {
+            for (let col = 0; col < 40; col++) {
+              const ray = rayThroughPixel(basis, col, row);
+              const s = intersectRaySphere(ray, sphere);
+              const p = intersectRayPlane(ray, pl);
+              const h = s.hit && (!p.hit || s.t <= p.t) ? s : p;
+              if (!h.hit) continue;
+              const d = ray.direction;
+              const at = {
+                x: ray.origin.x + h.t * d.x,
+                y: ray.origin.y + h.t * d.y,
+                z: ray.origin.z + h.t * d.z,
+              };
+              const sign = h.frontFace ? 1 : -1;
+              const nDotL =
+                sign * (h.normal.x * LIGHT.x + h.normal.y * LIGHT.y + h.normal.z * LIGHT.z);
+              if (!(nDotL > 0)) continue;
+              // The sphere's points miss the plane even from tMin = 0; the plane's own points
+              // from the spawn tMin the shader uses.
+              const tMin =
+                h === s ? 0 : spawnTMin(eyeLen + Math.hypot(at.x, at.y, at.z) + planeScale, nDotL);
+              const shadow = intersectRayPlane({ origin: at, direction: LIGHT }, pl, { tMin });
+              expect(shadow.hit, `pixel ${col},${row} of ${JSON.stringify(scene)}`).toBe(false);
+            }
+          }
+        },
+      ),
+      { seed, numRuns: 300 },
+    );
+    // Many random scenes are culled, so the loop above checked something.
+    expect(culled).toBeGreaterThan(20);
   });
 });
 

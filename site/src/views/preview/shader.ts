@@ -24,9 +24,11 @@ uniform vec3 uPlaneNormal;
 uniform vec3 uLight; // unit, towards the light
 uniform float uSphereScale; // |C| + r (the ellipsoid: |M's translation| + its largest axis)
 uniform float uPlaneScale; // |P₀|
-// The options are compile-time constants (SHAPE, VARIANT, PLANE_ON, SHADOWS, NAIVE_SHADOW),
-// one program per combination: a software rasteriser runs both sides of a branch it cannot
-// prove uniform, so dead paths would cost as much as live ones.
+uniform float uEyeLength; // |E|
+uniform float uPixelSize; // ‖Δx‖
+// The options are compile-time constants (SHAPE, VARIANT, PLANE_ON, SHADOWS, NAIVE_SHADOW,
+// SHADOW_PLANE), one program per combination: SwiftShader runs both sides of every branch,
+// so a dead path would cost as much as a live one.
 
 float rayhitInfinity() {
   return uintBitsToFloat(0x7f800000u);
@@ -68,11 +70,15 @@ Nearest traceScene(vec3 o, vec3 d, float tMin, float tMax) {
                  useSphere ? s.frontFace : p.frontFace);
 }
 
-// Whether anything lies on the ray within [tMin, tMax]: all a shadow ray needs to know.
+// Whether anything lies on the ray within [tMin, tMax]: all a shadow ray needs to know. The
+// plane is left out where frame.ts planeCanShadow proved that no shadow ray can find it.
 bool occluded(vec3 o, vec3 d, float tMin, float tMax) {
   bool bySphere = traceSphere(o, d, tMin, tMax).hit;
-  bool byPlane = tracePlane(o, d, tMin, tMax).hit;
-  return bySphere || byPlane;
+#if SHADOW_PLANE == 1
+  return bySphere || tracePlane(o, d, tMin, tMax).hit;
+#else
+  return bySphere;
+#endif
 }
 
 // shading.ts checkerFade: a pixel's footprint on the plane, foreshortened by the view angle.
@@ -109,11 +115,13 @@ Shaded shadePixel(vec2 frag) {
   bool lit = found && nDotL > 0.0;
   bool shadowed = false;
 #if SHADOWS == 1
+  // The shadow ray only where the surface faces the light (on SwiftShader the kernels run for
+  // every pixel anyway; a GPU skips them for whole groups of pixels).
   if (lit) {
 #if NAIVE_SHADOW == 1
     float tMin = 0.0;
 #else
-    float s = length(o) + length(p) + (h.prim == PRIM_SPHERE ? uSphereScale : uPlaneScale);
+    float s = uEyeLength + length(p) + (h.prim == PRIM_SPHERE ? uSphereScale : uPlaneScale);
     float tMin = SPAWN_K * spawnUlp(s) / nDotL;
 #endif
     shadowed = occluded(p, uLight, tMin, rayhitInfinity());
@@ -121,7 +129,7 @@ Shaded shadePixel(vec2 frag) {
 #endif
   vec3 cell = floor(p);
   vec3 check = mod(cell.x + cell.y + cell.z, 2.0) == 0.0 ? PLANE_LIGHT : PLANE_DARK;
-  float fade = checkerFade(h.t * length(uDx), abs(dot(h.normal, d)) / length(d));
+  float fade = checkerFade(h.t * uPixelSize, abs(dot(h.normal, d)) / length(d));
   vec3 albedo = h.prim == PRIM_PLANE ? mix(check, PLANE_MEAN, fade) : SPHERE_ALBEDO;
   float k = AMBIENT + (1.0 - AMBIENT) * ((lit && !shadowed) ? nDotL : 0.0);
   return Shaded(found ? albedo * k : sky(d), h.prim, found ? h.t : 0.0, shadowed);
@@ -158,10 +166,11 @@ export interface ProgramKey {
   readonly plane: boolean;
   readonly shadows: boolean;
   readonly naiveShadow: boolean;
+  readonly shadowPlane: boolean;
 }
 
 export function programKeyString(k: ProgramKey): string {
-  return `${k.kind}:${k.shape}${k.variant}${+k.plane}${+k.shadows}${+k.naiveShadow}`;
+  return `${k.kind}:${k.shape}${k.variant}${+k.plane}${+k.shadows}${+k.naiveShadow}${+k.shadowPlane}`;
 }
 
 /** The fragment source of one program: the colour image or the data image. */
@@ -172,6 +181,7 @@ export function fragmentSource(k: ProgramKey): string {
     `#define PLANE_ON ${+k.plane}`,
     `#define SHADOWS ${+k.shadows}`,
     `#define NAIVE_SHADOW ${+k.naiveShadow}`,
+    `#define SHADOW_PLANE ${+k.shadowPlane}`,
   ].join('\n');
   const main = k.kind === 'colour' ? COLOUR_MAIN : DATA_MAIN;
   return [HEADER, defines, rayhitGlsl, shadingGlsl(), TRACER, main].join('\n');
