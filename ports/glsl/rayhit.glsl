@@ -208,7 +208,12 @@ RayHit rayhitIntersectSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float 
 // The textbook variant, kept for the precision comparison only: b = 2 D·L, Δ = b² − 4ac and
 // t = (−b ± √Δ) / 2a. For a small sphere far away b² and 4ac agree in every float32 digit and
 // Δ is rounding noise, so hits become misses and misses hits. Same range rule and scaling as
-// above, so the only difference is the formula.
+// above, so the only difference is the formula: the hit is the smallest root in range, not
+// the article's min(t0, t1) (the library's 'textbook' variant), which is wrong from inside
+// the sphere. The page teaches that bug on its own; here it would mix a second error into the
+// precision pair. Its scene (eye outside, every ray towards the sphere) has both roots ≥ 0,
+// where the two rules agree pixel for pixel (site/src/views/preview/preview.test.ts), and the
+// vectors check that this variant fails only far-sphere cases (ports/glsl/test/run.mjs).
 RayHit rayhitIntersectSphereTextbook(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
   RayhitSphereInput s = rayhitSphereInput(o, d, c, r, tMin, tMax);
   float a = dot(s.d, s.d);

@@ -17,7 +17,10 @@
 // flagged `either-acceptable-32` also passes when it matches alternative32 the same way.
 // The textbook variant runs on every sphere case too; its failures are reported (it is expected
 // to fail the far-sphere family), and at least one must fail when far cases exist, which shows
-// that this harness can tell a wrong kernel from a right one.
+// that this harness can tell a wrong kernel from a right one. It must pass every other sphere
+// case: it takes the smallest root in range, as the library does, so that the precision pair
+// shows the textbook discriminant's cancellation alone (the article's min() of the roots, which
+// fails 21 near cases with the origin inside or on the sphere, is taught on the page itself).
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -293,7 +296,15 @@ async function main() {
     `GLSL rtg/plane kernels: ${cases.length} cases run; passed by expected32 ${byRule.expected32}, ` +
       `by alternative32 ${byRule.alternative32}, by any-acceptable-32 ${byRule['any-acceptable-32']}`,
   );
-  console.log(`GLSL textbook variant (informative): ${textbookFailed} of ${sphereCases} sphere cases wrong, ${textbookFarFailed} of ${farCases} far-sphere cases`);
+  console.log(`GLSL textbook variant (wrong only where far, by design): ${textbookFailed} of ${sphereCases} sphere cases wrong, ${textbookFarFailed} of ${farCases} far-sphere cases`);
+  const textbookNearFailed = textbookFailed - textbookFarFailed;
+  if (textbookNearFailed > 0) {
+    console.log(
+      `FAIL textbook range rule: ${textbookNearFailed} sphere cases that are not far failed ` +
+        '(the variant must differ from the kernel only in its discriminant; VERBOSE=1 lists them)',
+    );
+    failed++;
+  }
   if (farCases > 0 && textbookFarFailed === 0) {
     console.log('FAIL harness: the textbook variant passed every far-sphere case, so these tests cannot tell a wrong kernel');
     failed++;

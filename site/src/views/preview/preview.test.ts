@@ -7,6 +7,7 @@ import {
   intersectRaySphere,
   intersectRayTransformedSphere,
   mat4Compose,
+  sphereVariant,
 } from 'rayhit';
 import { DEFAULT_SCENE } from '../../state/scene';
 import {
@@ -267,6 +268,42 @@ describe('precision pair', () => {
     expect(tb.sphere).toBeGreaterThan(0.3 * tb.total);
     expect(tb.wrong / tb.total).toBeGreaterThanOrEqual(0.5);
     expect(rtg.wrong / rtg.total).toBeLessThanOrEqual(0.001);
+  });
+
+  it('its scene cannot tell min() of the roots from the smallest root in range (the GLSL rule)', () => {
+    // The library's textbook variant takes min(t0, t1), the shader's the smallest root in
+    // [tMin, tMax]; they differ only when t0 < tMin ≤ t1 (origin inside). From 1 radius out,
+    // on every ray the shader casts, they give the same hit and t: the pair shows only Δ.
+    let hits = 0;
+    for (const distance of [1, 1.0000001, 10, 4096, 1e8]) {
+      const scene = pairScene(distance);
+      const rays = shaderRays(scene.basis);
+      for (let i = 0; i < rays.ox.length; i++) {
+        const r = sphereVariant(
+          'textbook',
+          'f32',
+          {
+            origin: { x: rays.ox[i] as number, y: rays.oy[i] as number, z: rays.oz[i] as number },
+            direction: {
+              x: rays.dx[i] as number,
+              y: rays.dy[i] as number,
+              z: rays.dz[i] as number,
+            },
+          },
+          scene.sphere,
+        );
+        const inRange = (t: number): boolean => t >= 0 && t <= Infinity;
+        const smallest = inRange(r.t0) ? r.t0 : inRange(r.t1) ? r.t1 : NaN;
+        const hit = r.disc >= 0 && !Number.isNaN(smallest);
+        if (hit !== r.hit || (hit && smallest !== r.t)) {
+          throw new Error(
+            `distance ${distance}, ray ${i}: min() ${r.hit}/${r.t}, smallest ${smallest}`,
+          );
+        }
+        if (hit) hits++;
+      }
+    }
+    expect(hits).toBeGreaterThan(0);
   });
 
   it('close up both formulas agree with float64', () => {
