@@ -14,14 +14,30 @@
     label = 'Number line of the ray parameter t',
   }: { tMin: number; tMax: number; marks: TMark[]; label?: string } = $props();
 
-  const H = 112;
-  const AXIS_Y = 70;
   const ARROW = 34;
+  const ROW = 16;
+  /** Most rows of mark labels: crowded labels beyond it share the top row. */
+  const MAX_ROWS = 3;
   let width = $state(0);
   const W = $derived(Math.max(300, width));
 
   const finiteMarks = $derived(marks.filter((m) => Number.isFinite(m.t)));
   const offLine = $derived(marks.filter((m) => !Number.isFinite(m.t)));
+
+  // Room above the axis for as many label rows as there are marks (up to MAX_ROWS), and for the
+  // off-line note: no empty band over a lone mark. The room only grows, so the derivation below
+  // does not jump each time a drag makes a mark appear and disappear.
+  let roomRows = 1;
+  let roomNote = false;
+  const room = $derived.by(() => {
+    roomRows = Math.max(roomRows, Math.min(MAX_ROWS, finiteMarks.length));
+    roomNote ||= offLine.length > 0;
+    return { rows: roomRows, note: roomNote };
+  });
+  // The top row's text starts 3 px below the note row (12 px type, ~10 px above its baseline).
+  const AXIS_Y = $derived((room.note ? ROW : 0) + 13 + ROW * room.rows);
+  // tMin / tMax labels sit 36 px below the axis.
+  const H = $derived(AXIS_Y + 42);
   const leftInf = $derived(tMin === -Infinity);
   const rightInf = $derived(tMax === Infinity);
   const x0 = $derived(14 + (leftInf ? ARROW : 0));
@@ -86,13 +102,13 @@
         text: m.label.includes('=') ? m.label : `${m.label} ${texts[i] ?? ''}`,
       }))
       .sort((p, q) => p.x - q.x);
-    const rowEnd = [-Infinity, -Infinity, -Infinity];
+    const rowEnd: number[] = Array.from({ length: room.rows }, () => -Infinity);
     return items.map((m) => {
       const w = m.text.length * 6.6;
       let row = rowEnd.findIndex((end) => m.x - w / 2 > end + 4);
       if (row < 0) row = rowEnd.indexOf(Math.min(...rowEnd));
       rowEnd[row] = m.x + w / 2;
-      return { ...m, y: AXIS_Y - 16 - row * 16 };
+      return { ...m, y: AXIS_Y - ROW - row * ROW };
     });
   });
 
@@ -168,7 +184,7 @@
         <text class="mark-label halo {m.kind}" x={m.x} y={m.y} text-anchor="middle">{m.text}</text>
       {/each}
       {#if offLine.length > 0}
-        <text class="small halo" x="6" y="14">
+        <text class="small halo" x="6" y="12">
           {offLine.map((m) => `${m.label} = ${formatNum(m.t)}`).join(', ')} (not on the line)
         </text>
       {/if}
@@ -179,7 +195,8 @@
 <style>
   .tline {
     width: 100%;
-    min-height: 112px;
+    /* The height of one label row (see H), until the width is known and the line is drawn. */
+    min-height: 71px;
     font:
       12px/1.2 system-ui,
       sans-serif;
