@@ -220,7 +220,7 @@ interface Judgement {
 const worldRay = (c: { O: V3; D: V3 }): Ray => ({ origin: v3(c.O), direction: v3(c.D) });
 const rangeOf = (c: { tMin: number; tMax: number }) => ({ tMin: c.tMin, tMax: c.tMax });
 
-/** The world point fl(O + t·D) is off by ≤ u(|t||D| + |P|); in object units times ‖M⁻¹‖. */
+/** The world point fl(O + t·D) is off by ≤ u(|t||D| + |P|); in object units times ‖M⁻¹‖, doubled. */
 const pointRounding = (af: Affine, c: { O: V3; D: V3 }, t: number, P: V3): number =>
   frob(af.inv) * U * (Math.abs(t) * norm(c.D) + norm(P)) * 2;
 
