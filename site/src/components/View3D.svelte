@@ -1,8 +1,20 @@
+<script module lang="ts">
+  // three.js is the largest dependency: its fetch starts when the first view is created, in
+  // parallel with the page's first typesetting, not after the first layout has found a view on
+  // screen. Every view shares the one import.
+  type Scene3DModule = typeof import('../views/Scene3D.svelte');
+  let scene3d: Promise<Scene3DModule> | null = null;
+  function loadScene3D(): Promise<Scene3DModule> {
+    scene3d ??= import('../views/Scene3D.svelte');
+    return scene3d;
+  }
+</script>
+
 <script lang="ts">
-  // The 3D view, loaded after the first render (three.js is the largest dependency, and the
-  // derivations do not need it) and mounted when it first comes near the viewport. While it is
-  // off screen it keeps its last model, so a change elsewhere costs it no WebGL frame; it
-  // catches up as soon as it is visible again.
+  // The 3D view, a separate chunk (three.js is the largest dependency, and the derivations do
+  // not need it), mounted when it first comes near the viewport. While it is off screen it keeps
+  // its last model, so a change elsewhere costs it no WebGL frame; it catches up as soon as it
+  // is visible again.
   import { onMount, type Component } from 'svelte';
   import type { Propose, ViewModel } from '../views/types';
   import { store } from '../state/store.svelte';
@@ -28,6 +40,9 @@
     return last;
   });
 
+  // Fetch from the start, mount when near; a failed fetch is reported once the view is wanted.
+  loadScene3D().catch(() => undefined);
+
   onMount(() => {
     if (!box) return;
     let started = false;
@@ -36,7 +51,7 @@
         visible = entries.some((e) => e.isIntersecting);
         if (visible && !started) {
           started = true;
-          import('../views/Scene3D.svelte').then(
+          loadScene3D().then(
             (m) => (View = m.default as Component<Props>),
             (e: unknown) => (failed = e instanceof Error ? e.message : String(e)),
           );
