@@ -7,6 +7,10 @@ import { flushSync } from 'svelte';
 const queue = new Set<() => void>();
 let scheduled = false;
 let running = false;
+let measured = 0;
+
+/** The User Timing name of each run (DevTools shows it; bench:page reports it per input). */
+export const AFTER_PAINT_MEASURE = 'rayhit:after-paint';
 
 /** Queues `job` (once, however often it is queued before it runs). */
 export function afterPaint(job: () => void): void {
@@ -25,6 +29,7 @@ export function inAfterPaint(): boolean {
 function run(): void {
   scheduled = false;
   running = true;
+  const start = performance.now();
   try {
     // Bounded: a job that keeps queueing itself waits for the next frame instead of looping.
     for (let round = 0; round < 4 && queue.size > 0; round++) {
@@ -35,6 +40,9 @@ function run(): void {
     }
   } finally {
     running = false;
+    performance.measure(AFTER_PAINT_MEASURE, { start });
+    // The timeline keeps every entry: drop them now and then so a long session stays small.
+    if (++measured % 1000 === 0) performance.clearMeasures(AFTER_PAINT_MEASURE);
   }
   if (queue.size > 0) {
     scheduled = true;

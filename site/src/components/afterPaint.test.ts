@@ -1,0 +1,73 @@
+import { afterAll, beforeAll, describe, expect, test, vi } from 'vitest';
+import { AFTER_PAINT_MEASURE, afterPaint, inAfterPaint } from './afterPaint';
+
+// Frames are run by hand, so a test can tell "in the frame" from "in the task after it".
+const frames: Array<() => void> = [];
+const runFrame = (): void => {
+  for (const cb of frames.splice(0)) cb();
+};
+const nextTask = (): Promise<void> => new Promise((r) => setTimeout(r, 0));
+
+beforeAll(() => {
+  vi.stubGlobal('requestAnimationFrame', (cb: () => void) => frames.push(cb));
+});
+afterAll(() => {
+  vi.unstubAllGlobals();
+});
+
+describe('afterPaint', () => {
+  test('runs a job once, in the task after the next frame, however often it was queued', async () => {
+    const seen: boolean[] = [];
+    const job = () => seen.push(inAfterPaint());
+    afterPaint(job);
+    afterPaint(job);
+    expect(seen).toEqual([]);
+    expect(frames.length).toBe(1);
+    runFrame();
+    // Still nothing inside the frame itself: the paint comes first.
+    expect(seen).toEqual([]);
+    await nextTask();
+    expect(seen).toEqual([true]);
+    expect(inAfterPaint()).toBe(false);
+    expect(frames.length).toBe(0);
+  });
+
+  test('a job queued by a running job runs in the same task', async () => {
+    const order: string[] = [];
+    afterPaint(() => {
+      order.push('section');
+      afterPaint(() => order.push('formula'));
+    });
+    runFrame();
+    await nextTask();
+    expect(order).toEqual(['section', 'formula']);
+    expect(frames.length).toBe(0);
+  });
+
+  test('a job that keeps queueing itself runs at most four times a task, then waits a frame', async () => {
+    let runs = 0;
+    const again = (): void => {
+      runs++;
+      if (runs < 6) afterPaint(again);
+    };
+    afterPaint(again);
+    runFrame();
+    await nextTask();
+    expect(runs).toBe(4);
+    expect(frames.length).toBe(1);
+    runFrame();
+    await nextTask();
+    expect(runs).toBe(6);
+    expect(frames.length).toBe(0);
+  });
+
+  test('each task is a User Timing measure', async () => {
+    performance.clearMeasures(AFTER_PAINT_MEASURE);
+    afterPaint(() => undefined);
+    runFrame();
+    await nextTask();
+    const m = performance.getEntriesByName(AFTER_PAINT_MEASURE, 'measure');
+    expect(m.length).toBe(1);
+    expect(m[0]!.duration).toBeGreaterThanOrEqual(0);
+  });
+});
