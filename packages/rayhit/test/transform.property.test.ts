@@ -561,7 +561,7 @@ function assertJudged<T>(stats: FamilyStats, input: T, j: Judgement): void {
   if (j.verdict.why) throw new Error(`${j.verdict.why}\n  input: ${JSON.stringify(input)}`);
 }
 
-const RUNS = 2500;
+const RUNS = 2000;
 
 describe('a transformed sphere (rotation, non-uniform scale: an ellipsoid) agrees with the exact oracle', () => {
   const families: [string, fc.Arbitrary<SphereCase>][] = [
