@@ -1,6 +1,6 @@
 // Generates the float32 kernels from the float64 ones: the same source with every arithmetic
 // operation (+ − × ÷ ** and Math.sqrt) wrapped in Math.fround, the float32 range limits, and
-// the exported solver renamed with an F32 suffix. A GPU computes exactly this way.
+// every exported function renamed with an F32 suffix. A GPU computes exactly this way.
 //
 //   npx tsx packages/rayhit/scripts/gen-f32.ts          writes src/kernel/*.f32.ts
 //   npx tsx packages/rayhit/scripts/gen-f32.ts --check  fails if they differ from a fresh run
@@ -41,7 +41,19 @@ function isMathCall(node: ts.Node, name: string): boolean {
   );
 }
 
-function roundEverything(solver: string): ts.TransformerFactory<ts.SourceFile> {
+/** The names of the functions a kernel file exports: each gets the F32 suffix in the twin. */
+function exportedFunctions(source: ts.SourceFile): Set<string> {
+  const names = new Set<string>();
+  for (const st of source.statements) {
+    if (!ts.isFunctionDeclaration(st) || !st.name) continue;
+    if (ts.getModifiers(st)?.some((m) => m.kind === ts.SyntaxKind.ExportKeyword)) {
+      names.add(st.name.text);
+    }
+  }
+  return names;
+}
+
+function roundEverything(renamed: Set<string>): ts.TransformerFactory<ts.SourceFile> {
   return (context) => {
     const visit = (node: ts.Node): ts.Node => {
       const op = ts.isBinaryExpression(node) ? node.operatorToken.kind : undefined;
@@ -60,8 +72,8 @@ function roundEverything(solver: string): ts.TransformerFactory<ts.SourceFile> {
       if (ts.isStringLiteral(visited) && visited.text === './limits.f64.js') {
         return f.createStringLiteral('./limits.f32.js');
       }
-      if (ts.isIdentifier(visited) && visited.text === solver)
-        return f.createIdentifier(`${solver}F32`);
+      if (ts.isIdentifier(visited) && renamed.has(visited.text))
+        return f.createIdentifier(`${visited.text}F32`);
       return visited;
     };
     return (source) => ts.visitNode(source, visit) as ts.SourceFile;
@@ -76,7 +88,9 @@ export async function generate(file: string, solver: string): Promise<string> {
     ts.ScriptTarget.ES2022,
     true,
   );
-  const result = ts.transform(source, [roundEverything(solver)]);
+  const renamed = exportedFunctions(source);
+  if (!renamed.has(solver)) throw new Error(`gen-f32: ${file}.ts does not export ${solver}`);
+  const result = ts.transform(source, [roundEverything(renamed)]);
   const printed = ts
     .createPrinter({ removeComments: false })
     .printFile(result.transformed[0] as ts.SourceFile);

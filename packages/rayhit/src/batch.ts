@@ -1,7 +1,6 @@
-import { solvePlane } from './kernel/plane.js';
-import { newPlaneSolution, newSphereSolution } from './kernel/solution.js';
-import { solveSphere } from './kernel/sphere.js';
-import { REASON_CODE, type Plane, type Range, type Sphere } from './types.js';
+import { planeKernel, planeNormal } from './kernel/plane.js';
+import { sphereKernel } from './kernel/sphere.js';
+import type { Plane, Range, Sphere } from './types.js';
 
 /** Many rays as a structure of arrays (all six the same length, Float64Array or Float32Array). */
 export interface RayBatch {
@@ -41,6 +40,11 @@ function checkBatch(rays: RayBatch, out: BatchOutput, start: number, end: number
   }
 }
 
+/** A number as it is; anything else NaN, which the kernels answer with invalid-input. */
+function num(x: unknown): number {
+  return typeof x === 'number' ? x : NaN;
+}
+
 /**
  * Intersects rays[start…end) with one sphere: the same kernel as intersectRaySphere, computed
  * in float64 whatever the storage type. No allocation per ray. Returns the number of hits.
@@ -57,16 +61,53 @@ export function intersectSphereBatch(
   checkBatch(rays, out, start, end);
   const { ox, oy, oz, dx, dy, dz } = rays;
   const { t, reason, nx, ny, nz } = out;
-  // Locals, not property loads: the kernel's stores into the solution inside the loop would
-  // otherwise make the optimiser reload the sphere's fields for every ray.
-  const { x: cx, y: cy, z: cz } = sphere.center;
-  const r = sphere.radius;
-  const tMin = range?.tMin ?? 0;
-  const tMax = range?.tMax ?? Infinity;
-  const s = newSphereSolution();
+  // The sphere's numbers once per batch, as doubles read from a Float64Array: optimised code
+  // keeps those in registers, where an object's fields (small integer or boxed number) would be
+  // type-checked and converted again for every ray. A non-number is NaN: reason 6 for every ray.
+  const c = sphere?.center;
+  const k = Float64Array.of(
+    num(c?.x),
+    num(c?.y),
+    num(c?.z),
+    num(sphere?.radius),
+    num(range?.tMin ?? 0),
+    num(range?.tMax ?? Infinity),
+  );
+  const cx = k[0] as number;
+  const cy = k[1] as number;
+  const cz = k[2] as number;
+  const r = k[3] as number;
+  const tMin = k[4] as number;
+  const tMax = k[5] as number;
   let hits = 0;
+  // Each ray's answer is a fresh object that the optimiser replaces by registers once the
+  // kernel is inlined: nothing is allocated per ray. Without normal arrays, no divisions.
+  if (nx === undefined && ny === undefined && nz === undefined) {
+    for (let i = start; i < end; i++) {
+      const s = sphereKernel(
+        ox[i] as number,
+        oy[i] as number,
+        oz[i] as number,
+        dx[i] as number,
+        dy[i] as number,
+        dz[i] as number,
+        cx,
+        cy,
+        cz,
+        r,
+        tMin,
+        tMax,
+      );
+      const code = s.code;
+      const ti = s.t;
+      t[i] = ti;
+      reason[i] = code;
+      if (code === 0) hits++;
+    }
+    return hits;
+  }
   for (let i = start; i < end; i++) {
-    solveSphere(
+    const s = sphereKernel(
       ox[i] as number,
       oy[i] as number,
       oz[i] as number,
@@ -79,14 +120,14 @@ export function intersectSphereBatch(
       r,
       tMin,
       tMax,
-      s,
     );
+    const code = s.code;
     t[i] = s.t;
-    reason[i] = s.code;
-    if (nx) nx[i] = s.nx;
-    if (ny) ny[i] = s.ny;
-    if (nz) nz[i] = s.nz;
-    if (s.code === REASON_CODE.hit) hits++;
+    reason[i] = code;
+    if (nx) nx[i] = s.vx / s.len;
+    if (ny) ny[i] = s.vy / s.len;
+    if (nz) nz[i] = s.vz / s.len;
+    if (code === 0) hits++;
   }
   return hits;
 }
@@ -103,14 +144,57 @@ export function intersectPlaneBatch(
   checkBatch(rays, out, start, end);
   const { ox, oy, oz, dx, dy, dz } = rays;
   const { t, reason, nx, ny, nz } = out;
-  const { x: px, y: py, z: pz } = plane.point; // locals: see intersectSphereBatch
-  const { x: nx0, y: ny0, z: nz0 } = plane.normal;
-  const tMin = range?.tMin ?? 0;
-  const tMax = range?.tMax ?? Infinity;
-  const s = newPlaneSolution();
+  const p = plane?.point;
+  const n = plane?.normal;
+  // Doubles read from a Float64Array: see intersectSphereBatch.
+  const k = Float64Array.of(
+    num(p?.x),
+    num(p?.y),
+    num(p?.z),
+    num(n?.x),
+    num(n?.y),
+    num(n?.z),
+    num(range?.tMin ?? 0),
+    num(range?.tMax ?? Infinity),
+  );
+  const px = k[0] as number;
+  const py = k[1] as number;
+  const pz = k[2] as number;
+  const qx = k[3] as number;
+  const qy = k[4] as number;
+  const qz = k[5] as number;
+  const tMin = k[6] as number;
+  const tMax = k[7] as number;
   let hits = 0;
+  if (nx === undefined && ny === undefined && nz === undefined) {
+    for (let i = start; i < end; i++) {
+      const s = planeKernel(
+        ox[i] as number,
+        oy[i] as number,
+        oz[i] as number,
+        dx[i] as number,
+        dy[i] as number,
+        dz[i] as number,
+        px,
+        py,
+        pz,
+        qx,
+        qy,
+        qz,
+        tMin,
+        tMax,
+      );
+      const code = s.code;
+      t[i] = s.t;
+      reason[i] = code;
+      if (code === 0) hits++;
+    }
+    return hits;
+  }
+  // The unit normal is the plane's, the same for every hit: computed once. A miss has none.
+  const unit = planeNormal(qx, qy, qz);
   for (let i = start; i < end; i++) {
-    solvePlane(
+    const s = planeKernel(
       ox[i] as number,
       oy[i] as number,
       oz[i] as number,
@@ -120,20 +204,19 @@ export function intersectPlaneBatch(
       px,
       py,
       pz,
-      nx0,
-      ny0,
-      nz0,
+      qx,
+      qy,
+      qz,
       tMin,
       tMax,
-      s,
     );
+    const code = s.code;
     t[i] = s.t;
-    reason[i] = s.code;
-    // The plane kernel reports the plane's normal for every outcome; a batch miss has none.
-    const hit = s.code === REASON_CODE.hit;
-    if (nx) nx[i] = hit ? s.nx : NaN;
-    if (ny) ny[i] = hit ? s.ny : NaN;
-    if (nz) nz[i] = hit ? s.nz : NaN;
+    reason[i] = code;
+    const hit = code === 0;
+    if (nx) nx[i] = hit ? unit.x : NaN;
+    if (ny) ny[i] = hit ? unit.y : NaN;
+    if (nz) nz[i] = hit ? unit.z : NaN;
     if (hit) hits++;
   }
   return hits;

@@ -2,7 +2,7 @@ import { miss } from './miss.js';
 import { fround3, isVec3Like } from './vec3.js';
 
 const INVALID = 6;
-import { solvePlane } from './kernel/plane.js';
+import { planeKernel, planeNormal, solvePlane } from './kernel/plane.js';
 import { solvePlaneF32 } from './kernel/plane.f32.js';
 import { newPlaneSolution, type PlaneSolution } from './kernel/solution.js';
 import type { Precision } from './numeric.js';
@@ -70,10 +70,13 @@ export function planeIntersection(ray: Ray, s: PlaneSolution): Intersection {
   const o = ray.origin;
   const d = ray.direction;
   const t = s.t;
+  const px = o.x + t * d.x;
+  const py = o.y + t * d.y;
+  const pz = o.z + t * d.z;
   return {
     hit: true,
     t,
-    point: { x: o.x + t * d.x, y: o.y + t * d.y, z: o.z + t * d.z },
+    point: { x: px, y: py, z: pz },
     normal: { x: s.nx, y: s.ny, z: s.nz },
     frontFace: s.denom < 0,
   };
@@ -84,31 +87,81 @@ export function planeIntersection(ray: Ray, s: PlaneSolution): Intersection {
  * [0, +∞]), or the reason there is none ('parallel', 'in-plane', 'behind', 'beyond',
  * 'invalid-input'). Never throws.
  */
+// Written out in one function on purpose, like intersectRaySphere: over V8's 460-byte
+// inlining limit, it is compiled on its own with the whole kernel inlined.
 export function intersectRayPlane(ray: Ray, plane: Plane, range?: Range): Intersection {
   const o = ray?.origin;
   const d = ray?.direction;
   const p = plane?.point;
   const n = plane?.normal;
-  if (!isVec3Like(o) || !isVec3Like(d) || !isVec3Like(p) || !isVec3Like(n)) return miss(INVALID);
-  const s = newPlaneSolution();
-  solvePlane(
-    o?.x,
-    o?.y,
-    o?.z,
-    d?.x,
-    d?.y,
-    d?.z,
-    p?.x,
-    p?.y,
-    p?.z,
-    n?.x,
-    n?.y,
-    n?.z,
+  if (
+    typeof o !== 'object' ||
+    o === null ||
+    typeof d !== 'object' ||
+    d === null ||
+    typeof p !== 'object' ||
+    p === null ||
+    typeof n !== 'object' ||
+    n === null
+  ) {
+    return miss(INVALID);
+  }
+  const ox = o.x;
+  const oy = o.y;
+  const oz = o.z;
+  const dx = d.x;
+  const dy = d.y;
+  const dz = d.z;
+  const nx = n.x;
+  const ny = n.y;
+  const nz = n.z;
+  const qx = p.x;
+  const qy = p.y;
+  const qz = p.z;
+  if (
+    typeof ox !== 'number' ||
+    typeof oy !== 'number' ||
+    typeof oz !== 'number' ||
+    typeof dx !== 'number' ||
+    typeof dy !== 'number' ||
+    typeof dz !== 'number' ||
+    typeof qx !== 'number' ||
+    typeof qy !== 'number' ||
+    typeof qz !== 'number' ||
+    typeof nx !== 'number' ||
+    typeof ny !== 'number' ||
+    typeof nz !== 'number'
+  ) {
+    return miss(INVALID);
+  }
+  const s = planeKernel(
+    ox,
+    oy,
+    oz,
+    dx,
+    dy,
+    dz,
+    qx,
+    qy,
+    qz,
+    nx,
+    ny,
+    nz,
     range?.tMin ?? 0,
     range?.tMax ?? Infinity,
-    s,
   );
-  return planeIntersection(ray, s);
+  if (s.code !== 0) return miss(s.code);
+  const t = s.t;
+  const px = ox + t * dx;
+  const py = oy + t * dy;
+  const pz = oz + t * dz;
+  return {
+    hit: true,
+    t,
+    point: { x: px, y: py, z: pz },
+    normal: planeNormal(nx, ny, nz),
+    frontFace: s.denom < 0,
+  };
 }
 
 /** The same contract computed entirely in float32 (inputs and every operation rounded). */

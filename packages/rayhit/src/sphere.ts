@@ -2,7 +2,7 @@ import { miss } from './miss.js';
 import { fround3, isVec3Like } from './vec3.js';
 
 const INVALID = 6;
-import { solveSphere } from './kernel/sphere.js';
+import { solveSphere, sphereKernel } from './kernel/sphere.js';
 import { solveSphereF32 } from './kernel/sphere.f32.js';
 import { newSphereSolution, type SphereSolution } from './kernel/solution.js';
 import type { Precision } from './numeric.js';
@@ -65,10 +65,13 @@ export function sphereIntersection(ray: Ray, s: SphereSolution): Intersection {
   const o = ray.origin;
   const d = ray.direction;
   const t = s.t;
+  const px = o.x + t * d.x;
+  const py = o.y + t * d.y;
+  const pz = o.z + t * d.z;
   return {
     hit: true,
     t,
-    point: { x: o.x + t * d.x, y: o.y + t * d.y, z: o.z + t * d.z },
+    point: { x: px, y: py, z: pz },
     normal: { x: s.nx, y: s.ny, z: s.nz },
     frontFace: d.x * s.nx + d.y * s.ny + d.z * s.nz < 0,
   };
@@ -78,18 +81,77 @@ export function sphereIntersection(ray: Ray, s: SphereSolution): Intersection {
  * The nearest intersection of the ray with the sphere in the closed range [tMin, tMax]
  * (default [0, +∞]), or the reason there is none. Never throws.
  */
+// Written out in one function on purpose: at over 460 bytes of bytecode V8 never inlines it
+// into a caller's loop, so it is compiled on its own with the whole kernel inlined (a caller
+// that inlined it would run out of inlining budget and call the kernel with boxed numbers).
 export function intersectRaySphere(ray: Ray, sphere: Sphere, range?: Range): Intersection {
   const o = ray?.origin;
   const d = ray?.direction;
   const c = sphere?.center;
-  if (!isVec3Like(o) || !isVec3Like(d) || !isVec3Like(c) || typeof sphere.radius !== 'number') {
+  const r = sphere?.radius;
+  if (
+    typeof o !== 'object' ||
+    o === null ||
+    typeof d !== 'object' ||
+    d === null ||
+    typeof c !== 'object' ||
+    c === null
+  ) {
     return miss(INVALID);
   }
-  const s = newSphereSolution();
-  const tMin = range?.tMin ?? 0;
-  const tMax = range?.tMax ?? Infinity;
-  solveSphere(o.x, o.y, o.z, d.x, d.y, d.z, c.x, c.y, c.z, sphere.radius, tMin, tMax, s);
-  return sphereIntersection(ray, s);
+  const ox = o.x;
+  const oy = o.y;
+  const oz = o.z;
+  const dx = d.x;
+  const dy = d.y;
+  const dz = d.z;
+  const cx = c.x;
+  const cy = c.y;
+  const cz = c.z;
+  if (
+    typeof ox !== 'number' ||
+    typeof oy !== 'number' ||
+    typeof oz !== 'number' ||
+    typeof dx !== 'number' ||
+    typeof dy !== 'number' ||
+    typeof dz !== 'number' ||
+    typeof cx !== 'number' ||
+    typeof cy !== 'number' ||
+    typeof cz !== 'number' ||
+    typeof r !== 'number'
+  ) {
+    return miss(INVALID);
+  }
+  const s = sphereKernel(
+    ox,
+    oy,
+    oz,
+    dx,
+    dy,
+    dz,
+    cx,
+    cy,
+    cz,
+    r,
+    range?.tMin ?? 0,
+    range?.tMax ?? Infinity,
+  );
+  if (s.code !== 0) return miss(s.code);
+  const t = s.t;
+  const len = s.len;
+  const nx = s.vx / len;
+  const ny = s.vy / len;
+  const nz = s.vz / len;
+  const px = ox + t * dx;
+  const py = oy + t * dy;
+  const pz = oz + t * dz;
+  return {
+    hit: true,
+    t,
+    point: { x: px, y: py, z: pz },
+    normal: { x: nx, y: ny, z: nz },
+    frontFace: dx * nx + dy * ny + dz * nz < 0,
+  };
 }
 
 /** The same contract computed entirely in float32 (inputs and every operation rounded). */

@@ -1,11 +1,21 @@
-// The ray–plane kernel: t = n·(P₀ − O) / (n·D). Every plane entry point calls solvePlane; the
+// The ray–plane kernel: t = n·(P₀ − O) / (n·D). Every plane entry point calls planeKernel; the
 // float32 twin plane.f32.ts is generated from this file (scripts/gen-f32.ts).
 //
 // D·n = 0 is tested exactly: an epsilon would depend on the scene's scale. A t that is not
 // finite (so nearly parallel that the division overflows) is a miss, never a hit at infinity.
+// The plane's unit normal depends on the plane alone, so it is not part of the per-ray answer:
+// planeNormal gives it, once per plane for a batch.
 
-import { MIN_NORMAL, PLANE_HI2, PLANE_LO2, POW2_LIMIT } from './limits.f64.js';
-import type { PlaneSolution } from './solution.js';
+import * as limits from './limits.f64.js';
+import type { PlaneAnswer, PlaneSolution } from './solution.js';
+import type { Vec3 } from '../types.js';
+
+// The module's own constants, not imported bindings: V8 folds these into inlined code, while
+// an imported binding is a cell that optimised code re-reads and type-checks on every use.
+const PLANE_HI2 = limits.PLANE_HI2;
+const PLANE_LO2 = limits.PLANE_LO2;
+const MIN_NORMAL = limits.MIN_NORMAL;
+const POW2_LIMIT = limits.POW2_LIMIT;
 
 const HIT = 0;
 const PARALLEL = 1;
@@ -14,7 +24,44 @@ const BEHIND = 4;
 const BEYOND = 5;
 const INVALID = 6;
 
-/** Solves R(t) = O + tD against (X − P₀)·n = 0 over [tMin, tMax]; writes into `out`. */
+/** Solves R(t) = O + tD against (X − P₀)·n = 0 over [tMin, tMax]: a new answer object. */
+export function planeKernel(
+  ox: number,
+  oy: number,
+  oz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  px: number,
+  py: number,
+  pz: number,
+  nx: number,
+  ny: number,
+  nz: number,
+  tMin: number,
+  tMax: number,
+): PlaneAnswer {
+  const nn = nx * nx + ny * ny + nz * nz;
+  const dd = dx * dx + dy * dy + dz * dz;
+  const wx = px - ox;
+  const wy = py - oy;
+  const wz = pz - oz;
+  const ww = wx * wx + wy * wy + wz * wz;
+  // The common case in one test; NaN, ±Infinity, zero vectors and extreme magnitudes fail it.
+  if (
+    nn <= PLANE_HI2 &&
+    nn >= PLANE_LO2 &&
+    dd <= PLANE_HI2 &&
+    dd >= PLANE_LO2 &&
+    ww <= PLANE_HI2 &&
+    tMin <= tMax
+  ) {
+    return planeT(wx, wy, wz, dx, dy, dz, nx, ny, nz, tMin, tMax, 1);
+  }
+  return planeCareful(ox, oy, oz, dx, dy, dz, px, py, pz, nx, ny, nz, tMin, tMax);
+}
+
+/** The kernel's answer written into `out` (with the plane's unit normal, NaN when invalid). */
 export function solvePlane(
   ox: number,
   oy: number,
@@ -32,28 +79,37 @@ export function solvePlane(
   tMax: number,
   out: PlaneSolution,
 ): void {
-  const nn = nx * nx + ny * ny + nz * nz;
-  const dd = dx * dx + dy * dy + dz * dz;
-  const wx = px - ox;
-  const wy = py - oy;
-  const wz = pz - oz;
-  const ww = wx * wx + wy * wy + wz * wz;
-  // The common case in one test; NaN, ±Infinity, zero vectors and extreme magnitudes fail it.
-  if (
-    nn <= PLANE_HI2 &&
-    nn >= PLANE_LO2 &&
-    dd <= PLANE_HI2 &&
-    dd >= PLANE_LO2 &&
-    ww <= PLANE_HI2 &&
-    tMin <= tMax
-  ) {
-    planeT(wx, wy, wz, dx, dy, dz, nx, ny, nz, nn, tMin, tMax, 1, out);
-  } else {
-    solvePlaneCareful(ox, oy, oz, dx, dy, dz, px, py, pz, nx, ny, nz, tMin, tMax, out);
-  }
+  const s = planeKernel(ox, oy, oz, dx, dy, dz, px, py, pz, nx, ny, nz, tMin, tMax);
+  const n = s.code === INVALID ? { x: NaN, y: NaN, z: NaN } : planeNormal(nx, ny, nz);
+  out.code = s.code;
+  out.t = s.t;
+  out.nx = n.x;
+  out.ny = n.y;
+  out.nz = n.z;
+  out.denom = s.denom;
+  out.numer = s.numer;
+  out.sN = s.sN;
 }
 
-function solvePlaneCareful(
+/**
+ * The plane's unit normal n / |n|. Beyond 1e±150, n is first multiplied by a power of two
+ * (exact), as the kernel does, so that n·n neither overflows nor underflows.
+ */
+export function planeNormal(nx: number, ny: number, nz: number): Vec3 {
+  const nn = nx * nx + ny * ny + nz * nz;
+  if (nn <= PLANE_HI2 && nn >= PLANE_LO2) {
+    const len = Math.sqrt(nn);
+    return { x: nx / len, y: ny / len, z: nz / len };
+  }
+  const sN = pow2Inverse(Math.max(Math.abs(nx), Math.abs(ny), Math.abs(nz)));
+  const mx = nx * sN;
+  const my = ny * sN;
+  const mz = nz * sN;
+  const len = Math.sqrt(mx * mx + my * my + mz * mz);
+  return { x: mx / len, y: my / len, z: mz / len };
+}
+
+function planeCareful(
   ox: number,
   oy: number,
   oz: number,
@@ -68,8 +124,7 @@ function solvePlaneCareful(
   nz: number,
   tMin: number,
   tMax: number,
-  out: PlaneSolution,
-): void {
+): PlaneAnswer {
   const wx = px - ox;
   const wy = py - oy;
   const wz = pz - oz;
@@ -92,10 +147,7 @@ function solvePlaneCareful(
     (nx === 0 && ny === 0 && nz === 0) ||
     !(tMin <= tMax)
   ) {
-    out.code = INVALID;
-    out.t = out.nx = out.ny = out.nz = out.denom = out.numer = NaN;
-    out.sN = 1;
-    return;
+    return invalid();
   }
   // t = n·W / n·D is unchanged when n is scaled, and also when D and W are scaled by the same
   // factor; powers of two keep every product in range without rounding anything.
@@ -133,12 +185,9 @@ function solvePlaneCareful(
     lossy(my, vy) ||
     lossy(mz, vz)
   ) {
-    out.code = INVALID;
-    out.t = out.nx = out.ny = out.nz = out.denom = out.numer = NaN;
-    out.sN = 1;
-    return;
+    return invalid();
   }
-  planeT(vx, vy, vz, ex, ey, ez, mx, my, mz, mx * mx + my * my + mz * mz, tMin, tMax, sN * sW, out);
+  return planeT(vx, vy, vz, ex, ey, ez, mx, my, mz, tMin, tMax, sN * sW);
 }
 
 /** True when a and b are non-zero but a·b falls below the normal range (or to zero). */
@@ -156,6 +205,7 @@ function pow2Inverse(m: number): number {
   return 2 ** Math.max(-POW2_LIMIT, Math.min(POW2_LIMIT, -Math.floor(Math.log2(m))));
 }
 
+/** t = numer / denom classified against the range; sN is the scaling applied to n (and W, D). */
 function planeT(
   wx: number,
   wy: number,
@@ -166,35 +216,31 @@ function planeT(
   nx: number,
   ny: number,
   nz: number,
-  nn: number,
   tMin: number,
   tMax: number,
   sN: number,
-  out: PlaneSolution,
-): void {
+): PlaneAnswer {
   const denom = nx * dx + ny * dy + nz * dz;
   const numer = nx * wx + ny * wy + nz * wz;
-  const len = Math.sqrt(nn);
-  out.denom = denom;
-  out.numer = numer;
-  out.sN = sN;
-  out.nx = nx / len;
-  out.ny = ny / len;
-  out.nz = nz / len;
-  out.t = NaN;
+  let code = HIT;
+  let t = NaN;
   if (denom === 0) {
-    out.code = numer === 0 ? IN_PLANE : PARALLEL;
-    return;
-  }
-  const t = numer / denom;
-  if (t - t !== 0) {
-    out.code = PARALLEL; // t overflowed: parallel as far as this precision can tell
-  } else if (t < tMin) {
-    out.code = BEHIND;
-  } else if (t > tMax) {
-    out.code = BEYOND;
+    code = numer === 0 ? IN_PLANE : PARALLEL;
   } else {
-    out.t = t + 0; // + 0 turns −0 (origin on the plane) into 0
-    out.code = HIT;
+    const q = numer / denom;
+    if (q - q !== 0) {
+      code = PARALLEL; // t overflowed: parallel as far as this precision can tell
+    } else if (q < tMin) {
+      code = BEHIND;
+    } else if (q > tMax) {
+      code = BEYOND;
+    } else {
+      t = q + 0; // + 0 turns −0 (origin on the plane) into 0
+    }
   }
+  return { code, t, denom, numer, sN };
+}
+
+function invalid(): PlaneAnswer {
+  return { code: INVALID, t: NaN, denom: NaN, numer: NaN, sN: 1 };
 }

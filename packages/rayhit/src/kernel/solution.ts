@@ -18,6 +18,29 @@ export interface SphereSolution {
   sL: number; // L and r were multiplied by sL
 }
 
+/**
+ * The sphere kernel's own answer, a new object per call: the SphereSolution fields, but the
+ * normal as the outward vector v = P − C (kernel units, not unit) and its length, so that a
+ * caller that needs no normal (a batch without normal arrays) never pays its three divisions.
+ * The unit normal is v / len (NaN on a miss).
+ */
+export interface SphereAnswer {
+  code: number;
+  t: number;
+  vx: number;
+  vy: number;
+  vz: number;
+  len: number;
+  a: number;
+  halfB: number;
+  c: number;
+  disc: number;
+  t0: number;
+  t1: number;
+  sD: number;
+  sL: number;
+}
+
 export interface PlaneSolution {
   code: number;
   t: number;
@@ -27,6 +50,15 @@ export interface PlaneSolution {
   denom: number; // n·D
   numer: number; // n·(P₀ − O)
   sN: number; // n was multiplied by sN (t does not change)
+}
+
+/** The plane kernel's own answer, a new object per call (the normal comes from planeNormal). */
+export interface PlaneAnswer {
+  code: number;
+  t: number;
+  denom: number;
+  numer: number;
+  sN: number;
 }
 
 // Constant literals (0 / 0 is folded to NaN by the parser) compile to one boilerplate copy,

@@ -2,21 +2,31 @@
 // The float64 kernel with every operation rounded to float32 (Math.fround).
 
 // The ray–sphere kernel. Every sphere entry point (public, steps, batch, transformed) calls
-// solveSphere; the float32 twin sphere.f32.ts is generated from this file by rounding every
+// sphereKernel; the float32 twin sphere.f32.ts is generated from this file by rounding every
 // operation (scripts/gen-f32.ts), so both precisions run the same algorithm.
 //
 // Discriminant after Ray Tracing Gems ch. 7 (Haines, Günther, Akenine-Möller): with
 // L = O − C, a = D·D, b' = D·L, c = L·L − r², Δ' = a·(r² − |L − (b'/a)D|²), which does not
 // cancel for a small, distant sphere; roots q = −(b' + sign(b')·√Δ'), t0 = q/a, t1 = c/q.
-import { HI2, LO2, POW2_LIMIT } from './limits.f32.js';
-import type { SphereSolution } from './solution.js';
+//
+// Shaped for V8: the fast path is one function under the 460-byte inlining limit that builds
+// its answer in one object literal at its end. A caller that inlines it and reads only some
+// fields (a batch loop: t and code) gets the object replaced by registers and the unread work
+// (the normal's divisions) dropped; nothing is allocated per ray.
+import * as limits from './limits.f32.js';
+import type { SphereAnswer, SphereSolution } from './solution.js';
+// The module's own constants, not imported bindings: V8 folds these into inlined code, while
+// an imported binding is a cell that optimised code re-reads and type-checks on every use.
+const HI2 = limits.HI2;
+const LO2 = limits.LO2;
+const POW2_LIMIT = limits.POW2_LIMIT;
 const HIT = 0;
 const NO_REAL_ROOTS = 3;
 const BEHIND = 4;
 const BEYOND = 5;
 const INVALID = 6;
-/** Solves R(t) = O + tD against |X − C| = r over [tMin, tMax]; writes the answer into `out`. */
-export function solveSphereF32(
+/** Solves R(t) = O + tD against |X − C| = r over [tMin, tMax]: a new solution object. */
+export function sphereKernelF32(
   ox: number,
   oy: number,
   oz: number,
@@ -29,8 +39,7 @@ export function solveSphereF32(
   r: number,
   tMin: number,
   tMax: number,
-  out: SphereSolution,
-): void {
+): SphereAnswer {
   const lx = Math.fround(ox - cx);
   const ly = Math.fround(oy - cy);
   const lz = Math.fround(oz - cz);
@@ -45,8 +54,7 @@ export function solveSphereF32(
   // One test covers the common case; NaN, ±Infinity, a zero direction and magnitudes whose
   // products would overflow or underflow all fail it and take the careful path.
   if (!(a <= HI2 && a >= LO2 && m <= HI2 && m >= LO2 && r > 0 && tMin <= tMax)) {
-    solveSphereCareful(ox, oy, oz, dx, dy, dz, cx, cy, cz, r, tMin, tMax, out);
-    return;
+    return sphereCareful(ox, oy, oz, dx, dy, dz, cx, cy, cz, r, tMin, tMax);
   }
   const halfB = Math.fround(
     Math.fround(Math.fround(dx * lx) + Math.fround(dy * ly)) + Math.fround(dz * lz),
@@ -66,23 +74,12 @@ export function solveSphereF32(
           ),
       ),
   );
-  out.a = a;
-  out.halfB = halfB;
-  out.c = c;
-  out.disc = disc;
-  out.sD = 1;
-  out.sL = 1;
-  if (!(disc >= 0)) {
-    out.code = NO_REAL_ROOTS;
-    out.t = out.t0 = out.t1 = out.nx = out.ny = out.nz = NaN;
-    return;
-  }
-  sphereRoots(fx, fy, fz, dx, dy, dz, a, halfB, c, disc, tMin, tMax, out);
+  return sphereRoots(fx, fy, fz, dx, dy, dz, a, halfB, c, disc, tMin, tMax);
 }
 /**
- * The stable roots of a·t² + 2b'·t + c = 0 given Δ' ≥ 0, the one in range and its normal.
- * A function of its own so that it and solveSphere each stay under V8's inlining limit (460
- * bytes of bytecode): a batch loop then inlines the whole kernel and keeps the numbers unboxed.
+ * The stable roots of a·t² + 2b'·t + c = 0, the one in range and its normal, as the kernel's
+ * answer. A function of its own so that it and sphereKernel each stay under V8's inlining
+ * limit (460 bytes of bytecode): a caller's loop then inlines the whole fast path.
  */
 function sphereRoots(
   fx: number, // f = L − (b'/a)·D
@@ -97,52 +94,55 @@ function sphereRoots(
   disc: number,
   tMin: number,
   tMax: number,
-  out: SphereSolution,
-): void {
-  const sqrtDisc = Math.fround(Math.sqrt(disc));
-  const q = halfB >= 0 ? -Math.fround(halfB + sqrtDisc) : Math.fround(sqrtDisc - halfB);
-  const qa = Math.fround(q / a);
-  const cq = q === 0 ? qa : Math.fround(c / q); // q = 0 only when b' = Δ' = 0: the double root 0 = q/a
-  const t0 = Math.fround((qa < cq ? qa : cq) + 0); // + 0 turns a −0 root (c = 0) into 0
-  const t1 = Math.fround((qa < cq ? cq : qa) + 0);
-  out.t0 = t0;
-  out.t1 = t1;
-  const t = t0 >= tMin && t0 <= tMax ? t0 : t1;
-  if (!(t >= tMin && t <= tMax)) {
-    out.code = t1 < tMin ? BEHIND : BEYOND;
-    out.t = out.nx = out.ny = out.nz = NaN;
-    return;
+): SphereAnswer {
+  let code = NO_REAL_ROOTS;
+  let t = NaN;
+  let t0 = NaN;
+  let t1 = NaN;
+  let vx = NaN;
+  let vy = NaN;
+  let vz = NaN;
+  let len = NaN;
+  if (disc >= 0) {
+    const sqrtDisc = Math.fround(Math.sqrt(disc));
+    const q = halfB >= 0 ? -Math.fround(halfB + sqrtDisc) : Math.fround(sqrtDisc - halfB);
+    const qa = Math.fround(q / a);
+    const cq = q === 0 ? qa : Math.fround(c / q); // q = 0 only when b' = Δ' = 0: the double root 0 = q/a
+    t0 = Math.fround((qa < cq ? qa : cq) + 0); // + 0 turns a −0 root (c = 0) into 0
+    t1 = Math.fround((qa < cq ? cq : qa) + 0);
+    const near = t0 >= tMin && t0 <= tMax;
+    code = t1 < tMin ? BEHIND : BEYOND;
+    if (near || (t1 >= tMin && t1 <= tMax)) {
+      // Outward normal from P − C = f + (t − t_ca)·D, where t − t_ca is exactly ∓√Δ'/a: both
+      // terms are of the sphere's size, so nothing cancels however far away it is (L + t·D
+      // would). Divided by its own length so that it is unit even where f is inexact.
+      const h = Math.fround((near ? -sqrtDisc : sqrtDisc) / a);
+      const px = Math.fround(fx + Math.fround(h * dx));
+      const py = Math.fround(fy + Math.fround(h * dy));
+      const pz = Math.fround(fz + Math.fround(h * dz));
+      const norm = Math.fround(
+        Math.sqrt(
+          Math.fround(
+            Math.fround(Math.fround(px * px) + Math.fround(py * py)) + Math.fround(pz * pz),
+          ),
+        ),
+      );
+      // r² underflowed beside |L|² (a sphere ~1e300 times smaller than its distance): no normal
+      code = INVALID;
+      if (norm > 0 && Math.fround(norm - norm) === 0) {
+        t = near ? t0 : t1;
+        vx = px;
+        vy = py;
+        vz = pz;
+        len = norm;
+        code = HIT;
+      }
+    }
   }
-  // Outward normal from P − C = f + (t − t_ca)·D, where t − t_ca is exactly ∓√Δ'/a: both terms
-  // are of the sphere's size, so nothing cancels however far away it is (L + t·D would, and
-  // P − C worse). Divided by its own length so that it is unit even where f is inexact.
-  const h = Math.fround((t === t0 ? -sqrtDisc : sqrtDisc) / a);
-  const px = Math.fround(fx + Math.fround(h * dx));
-  const py = Math.fround(fy + Math.fround(h * dy));
-  const pz = Math.fround(fz + Math.fround(h * dz));
-  const len = Math.fround(
-    Math.sqrt(
-      Math.fround(Math.fround(Math.fround(px * px) + Math.fround(py * py)) + Math.fround(pz * pz)),
-    ),
-  );
-  if (!(len > 0 && Math.fround(len - len) === 0)) {
-    // r² underflowed beside |L|² (a sphere ~1e300 times smaller than its distance): no normal
-    out.code = INVALID;
-    out.t = out.nx = out.ny = out.nz = NaN;
-    return;
-  }
-  out.nx = Math.fround(px / len);
-  out.ny = Math.fround(py / len);
-  out.nz = Math.fround(pz / len);
-  out.t = t;
-  out.code = HIT;
+  return { code, t, vx, vy, vz, len, a, halfB, c, disc, t0, t1, sD: 1, sL: 1 };
 }
-/**
- * Invalid input, or magnitudes outside the fast path's range. D is multiplied by sD and O, C,
- * r by sL, all powers of two: nothing is rounded, and the scaled problem's roots are exactly
- * t·sL/sD. The scaled problem then takes the fast path.
- */
-function solveSphereCareful(
+/** The kernel's answer written into `out`, for callers that keep one solution object. */
+export function solveSphereF32(
   ox: number,
   oy: number,
   oz: number,
@@ -157,6 +157,40 @@ function solveSphereCareful(
   tMax: number,
   out: SphereSolution,
 ): void {
+  const s = sphereKernelF32(ox, oy, oz, dx, dy, dz, cx, cy, cz, r, tMin, tMax);
+  out.code = s.code;
+  out.t = s.t;
+  out.nx = Math.fround(s.vx / s.len);
+  out.ny = Math.fround(s.vy / s.len);
+  out.nz = Math.fround(s.vz / s.len);
+  out.a = s.a;
+  out.halfB = s.halfB;
+  out.c = s.c;
+  out.disc = s.disc;
+  out.t0 = s.t0;
+  out.t1 = s.t1;
+  out.sD = s.sD;
+  out.sL = s.sL;
+}
+/**
+ * Invalid input, or magnitudes outside the fast path's range. D is multiplied by sD and O, C,
+ * r by sL, all powers of two: nothing is rounded, and the scaled problem's roots are exactly
+ * t·sL/sD. The scaled problem then takes the fast path.
+ */
+function sphereCareful(
+  ox: number,
+  oy: number,
+  oz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  cx: number,
+  cy: number,
+  cz: number,
+  r: number,
+  tMin: number,
+  tMax: number,
+): SphereAnswer {
   const finite =
     Number.isFinite(ox) &&
     Number.isFinite(oy) &&
@@ -169,8 +203,7 @@ function solveSphereCareful(
     Number.isFinite(cz) &&
     Number.isFinite(r);
   if (!finite || (dx === 0 && dy === 0 && dz === 0) || !(r > 0) || !(tMin <= tMax)) {
-    invalid(out);
-    return;
+    return invalid();
   }
   const lx = Math.fround(ox - cx);
   const ly = Math.fround(oy - cy);
@@ -205,10 +238,9 @@ function solveSphereCareful(
       Math.fround(rs * rs),
   );
   if (!(a <= HI2 && a >= LO2 && m <= HI2 && m >= LO2 && rs > 0)) {
-    invalid(out); // beyond what this precision can represent even after rescaling
-    return;
+    return invalid(); // beyond what this precision can represent even after rescaling
   }
-  solveSphereF32(
+  const s = sphereKernelF32(
     Math.fround(ox * sL),
     Math.fround(oy * sL),
     Math.fround(oz * sL),
@@ -221,34 +253,46 @@ function solveSphereCareful(
     rs,
     Math.fround(tMin / st),
     Math.fround(tMax / st),
-    out,
   );
-  out.sD = sD;
-  out.sL = sL;
-  out.t0 = Math.fround(out.t0 * st);
-  out.t1 = Math.fround(out.t1 * st);
-  out.t = Math.fround(out.t * st);
-  if (out.code === HIT && Math.fround(out.t - out.t) !== 0) {
-    out.code = out.t > 0 ? BEYOND : BEHIND; // |t| overflows: no representable hit
-    out.t = NaN;
-  }
+  const t = Math.fround(s.t * st);
+  // |t| overflows: no representable hit
+  const lost = s.code === HIT && Math.fround(t - t) !== 0;
+  return {
+    code: lost ? (t > 0 ? BEYOND : BEHIND) : s.code,
+    t: lost ? NaN : t,
+    vx: lost ? NaN : s.vx,
+    vy: lost ? NaN : s.vy,
+    vz: lost ? NaN : s.vz,
+    len: lost ? NaN : s.len,
+    a: s.a,
+    halfB: s.halfB,
+    c: s.c,
+    disc: s.disc,
+    t0: Math.fround(s.t0 * st),
+    t1: Math.fround(s.t1 * st),
+    sD,
+    sL,
+  };
 }
 /** A power of two s with m·s near 1 (clamped so that s is a finite normal number). */
 function pow2Inverse(m: number): number {
   return Math.fround(2 ** Math.max(-POW2_LIMIT, Math.min(POW2_LIMIT, -Math.floor(Math.log2(m)))));
 }
-function invalid(out: SphereSolution): void {
-  out.code = INVALID;
-  out.t = NaN;
-  out.t0 = NaN;
-  out.t1 = NaN;
-  out.a = NaN;
-  out.halfB = NaN;
-  out.c = NaN;
-  out.disc = NaN;
-  out.nx = NaN;
-  out.ny = NaN;
-  out.nz = NaN;
-  out.sD = 1;
-  out.sL = 1;
+function invalid(): SphereAnswer {
+  return {
+    code: INVALID,
+    t: NaN,
+    vx: NaN,
+    vy: NaN,
+    vz: NaN,
+    len: NaN,
+    a: NaN,
+    halfB: NaN,
+    c: NaN,
+    disc: NaN,
+    t0: NaN,
+    t1: NaN,
+    sD: 1,
+    sL: 1,
+  };
 }

@@ -1,13 +1,24 @@
 // The ray–sphere kernel. Every sphere entry point (public, steps, batch, transformed) calls
-// solveSphere; the float32 twin sphere.f32.ts is generated from this file by rounding every
+// sphereKernel; the float32 twin sphere.f32.ts is generated from this file by rounding every
 // operation (scripts/gen-f32.ts), so both precisions run the same algorithm.
 //
 // Discriminant after Ray Tracing Gems ch. 7 (Haines, Günther, Akenine-Möller): with
 // L = O − C, a = D·D, b' = D·L, c = L·L − r², Δ' = a·(r² − |L − (b'/a)D|²), which does not
 // cancel for a small, distant sphere; roots q = −(b' + sign(b')·√Δ'), t0 = q/a, t1 = c/q.
+//
+// Shaped for V8: the fast path is one function under the 460-byte inlining limit that builds
+// its answer in one object literal at its end. A caller that inlines it and reads only some
+// fields (a batch loop: t and code) gets the object replaced by registers and the unread work
+// (the normal's divisions) dropped; nothing is allocated per ray.
 
-import { HI2, LO2, POW2_LIMIT } from './limits.f64.js';
-import type { SphereSolution } from './solution.js';
+import * as limits from './limits.f64.js';
+import type { SphereAnswer, SphereSolution } from './solution.js';
+
+// The module's own constants, not imported bindings: V8 folds these into inlined code, while
+// an imported binding is a cell that optimised code re-reads and type-checks on every use.
+const HI2 = limits.HI2;
+const LO2 = limits.LO2;
+const POW2_LIMIT = limits.POW2_LIMIT;
 
 const HIT = 0;
 const NO_REAL_ROOTS = 3;
@@ -15,7 +26,105 @@ const BEHIND = 4;
 const BEYOND = 5;
 const INVALID = 6;
 
-/** Solves R(t) = O + tD against |X − C| = r over [tMin, tMax]; writes the answer into `out`. */
+/** Solves R(t) = O + tD against |X − C| = r over [tMin, tMax]: a new solution object. */
+export function sphereKernel(
+  ox: number,
+  oy: number,
+  oz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  cx: number,
+  cy: number,
+  cz: number,
+  r: number,
+  tMin: number,
+  tMax: number,
+): SphereAnswer {
+  const lx = ox - cx;
+  const ly = oy - cy;
+  const lz = oz - cz;
+  const a = dx * dx + dy * dy + dz * dz;
+  const ll = lx * lx + ly * ly + lz * lz;
+  const r2 = r * r;
+  const m = ll + r2;
+  // One test covers the common case; NaN, ±Infinity, a zero direction and magnitudes whose
+  // products would overflow or underflow all fail it and take the careful path.
+  if (!(a <= HI2 && a >= LO2 && m <= HI2 && m >= LO2 && r > 0 && tMin <= tMax)) {
+    return sphereCareful(ox, oy, oz, dx, dy, dz, cx, cy, cz, r, tMin, tMax);
+  }
+  const halfB = dx * lx + dy * ly + dz * lz;
+  const c = ll - r2;
+  // f = L − (b'/a)·D runs from C to the point of the line closest to C.
+  const k = halfB / a;
+  const fx = lx - k * dx;
+  const fy = ly - k * dy;
+  const fz = lz - k * dz;
+  const disc = a * (r2 - (fx * fx + fy * fy + fz * fz));
+  return sphereRoots(fx, fy, fz, dx, dy, dz, a, halfB, c, disc, tMin, tMax);
+}
+
+/**
+ * The stable roots of a·t² + 2b'·t + c = 0, the one in range and its normal, as the kernel's
+ * answer. A function of its own so that it and sphereKernel each stay under V8's inlining
+ * limit (460 bytes of bytecode): a caller's loop then inlines the whole fast path.
+ */
+function sphereRoots(
+  fx: number, // f = L − (b'/a)·D
+  fy: number,
+  fz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  a: number,
+  halfB: number,
+  c: number,
+  disc: number,
+  tMin: number,
+  tMax: number,
+): SphereAnswer {
+  let code = NO_REAL_ROOTS;
+  let t = NaN;
+  let t0 = NaN;
+  let t1 = NaN;
+  let vx = NaN;
+  let vy = NaN;
+  let vz = NaN;
+  let len = NaN;
+  if (disc >= 0) {
+    const sqrtDisc = Math.sqrt(disc);
+    const q = halfB >= 0 ? -(halfB + sqrtDisc) : sqrtDisc - halfB;
+    const qa = q / a;
+    const cq = q === 0 ? qa : c / q; // q = 0 only when b' = Δ' = 0: the double root 0 = q/a
+    t0 = (qa < cq ? qa : cq) + 0; // + 0 turns a −0 root (c = 0) into 0
+    t1 = (qa < cq ? cq : qa) + 0;
+    const near = t0 >= tMin && t0 <= tMax;
+    code = t1 < tMin ? BEHIND : BEYOND;
+    if (near || (t1 >= tMin && t1 <= tMax)) {
+      // Outward normal from P − C = f + (t − t_ca)·D, where t − t_ca is exactly ∓√Δ'/a: both
+      // terms are of the sphere's size, so nothing cancels however far away it is (L + t·D
+      // would). Divided by its own length so that it is unit even where f is inexact.
+      const h = (near ? -sqrtDisc : sqrtDisc) / a;
+      const px = fx + h * dx;
+      const py = fy + h * dy;
+      const pz = fz + h * dz;
+      const norm = Math.sqrt(px * px + py * py + pz * pz);
+      // r² underflowed beside |L|² (a sphere ~1e300 times smaller than its distance): no normal
+      code = INVALID;
+      if (norm > 0 && norm - norm === 0) {
+        t = near ? t0 : t1;
+        vx = px;
+        vy = py;
+        vz = pz;
+        len = norm;
+        code = HIT;
+      }
+    }
+  }
+  return { code, t, vx, vy, vz, len, a, halfB, c, disc, t0, t1, sD: 1, sL: 1 };
+}
+
+/** The kernel's answer written into `out`, for callers that keep one solution object. */
 export function solveSphere(
   ox: number,
   oy: number,
@@ -31,94 +140,20 @@ export function solveSphere(
   tMax: number,
   out: SphereSolution,
 ): void {
-  const lx = ox - cx;
-  const ly = oy - cy;
-  const lz = oz - cz;
-  const a = dx * dx + dy * dy + dz * dz;
-  const ll = lx * lx + ly * ly + lz * lz;
-  const r2 = r * r;
-  const m = ll + r2;
-  // One test covers the common case; NaN, ±Infinity, a zero direction and magnitudes whose
-  // products would overflow or underflow all fail it and take the careful path.
-  if (!(a <= HI2 && a >= LO2 && m <= HI2 && m >= LO2 && r > 0 && tMin <= tMax)) {
-    solveSphereCareful(ox, oy, oz, dx, dy, dz, cx, cy, cz, r, tMin, tMax, out);
-    return;
-  }
-  const halfB = dx * lx + dy * ly + dz * lz;
-  const c = ll - r2;
-  // f = L − (b'/a)·D runs from C to the point of the line closest to C.
-  const k = halfB / a;
-  const fx = lx - k * dx;
-  const fy = ly - k * dy;
-  const fz = lz - k * dz;
-  const disc = a * (r2 - (fx * fx + fy * fy + fz * fz));
-  out.a = a;
-  out.halfB = halfB;
-  out.c = c;
-  out.disc = disc;
-  out.sD = 1;
-  out.sL = 1;
-  if (!(disc >= 0)) {
-    out.code = NO_REAL_ROOTS;
-    out.t = out.t0 = out.t1 = out.nx = out.ny = out.nz = NaN;
-    return;
-  }
-  sphereRoots(fx, fy, fz, dx, dy, dz, a, halfB, c, disc, tMin, tMax, out);
-}
-
-/**
- * The stable roots of a·t² + 2b'·t + c = 0 given Δ' ≥ 0, the one in range and its normal.
- * A function of its own so that it and solveSphere each stay under V8's inlining limit (460
- * bytes of bytecode): a batch loop then inlines the whole kernel and keeps the numbers unboxed.
- */
-function sphereRoots(
-  fx: number, // f = L − (b'/a)·D
-  fy: number,
-  fz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  a: number,
-  halfB: number,
-  c: number,
-  disc: number,
-  tMin: number,
-  tMax: number,
-  out: SphereSolution,
-): void {
-  const sqrtDisc = Math.sqrt(disc);
-  const q = halfB >= 0 ? -(halfB + sqrtDisc) : sqrtDisc - halfB;
-  const qa = q / a;
-  const cq = q === 0 ? qa : c / q; // q = 0 only when b' = Δ' = 0: the double root 0 = q/a
-  const t0 = (qa < cq ? qa : cq) + 0; // + 0 turns a −0 root (c = 0) into 0
-  const t1 = (qa < cq ? cq : qa) + 0;
-  out.t0 = t0;
-  out.t1 = t1;
-  const t = t0 >= tMin && t0 <= tMax ? t0 : t1;
-  if (!(t >= tMin && t <= tMax)) {
-    out.code = t1 < tMin ? BEHIND : BEYOND;
-    out.t = out.nx = out.ny = out.nz = NaN;
-    return;
-  }
-  // Outward normal from P − C = f + (t − t_ca)·D, where t − t_ca is exactly ∓√Δ'/a: both terms
-  // are of the sphere's size, so nothing cancels however far away it is (L + t·D would, and
-  // P − C worse). Divided by its own length so that it is unit even where f is inexact.
-  const h = (t === t0 ? -sqrtDisc : sqrtDisc) / a;
-  const px = fx + h * dx;
-  const py = fy + h * dy;
-  const pz = fz + h * dz;
-  const len = Math.sqrt(px * px + py * py + pz * pz);
-  if (!(len > 0 && len - len === 0)) {
-    // r² underflowed beside |L|² (a sphere ~1e300 times smaller than its distance): no normal
-    out.code = INVALID;
-    out.t = out.nx = out.ny = out.nz = NaN;
-    return;
-  }
-  out.nx = px / len;
-  out.ny = py / len;
-  out.nz = pz / len;
-  out.t = t;
-  out.code = HIT;
+  const s = sphereKernel(ox, oy, oz, dx, dy, dz, cx, cy, cz, r, tMin, tMax);
+  out.code = s.code;
+  out.t = s.t;
+  out.nx = s.vx / s.len;
+  out.ny = s.vy / s.len;
+  out.nz = s.vz / s.len;
+  out.a = s.a;
+  out.halfB = s.halfB;
+  out.c = s.c;
+  out.disc = s.disc;
+  out.t0 = s.t0;
+  out.t1 = s.t1;
+  out.sD = s.sD;
+  out.sL = s.sL;
 }
 
 /**
@@ -126,7 +161,7 @@ function sphereRoots(
  * r by sL, all powers of two: nothing is rounded, and the scaled problem's roots are exactly
  * t·sL/sD. The scaled problem then takes the fast path.
  */
-function solveSphereCareful(
+function sphereCareful(
   ox: number,
   oy: number,
   oz: number,
@@ -139,8 +174,7 @@ function solveSphereCareful(
   r: number,
   tMin: number,
   tMax: number,
-  out: SphereSolution,
-): void {
+): SphereAnswer {
   const finite =
     Number.isFinite(ox) &&
     Number.isFinite(oy) &&
@@ -153,8 +187,7 @@ function solveSphereCareful(
     Number.isFinite(cz) &&
     Number.isFinite(r);
   if (!finite || (dx === 0 && dy === 0 && dz === 0) || !(r > 0) || !(tMin <= tMax)) {
-    invalid(out);
-    return;
+    return invalid();
   }
   const lx = ox - cx;
   const ly = oy - cy;
@@ -184,10 +217,9 @@ function solveSphereCareful(
   const a = ex * ex + ey * ey + ez * ez;
   const m = kx * kx + ky * ky + kz * kz + rs * rs;
   if (!(a <= HI2 && a >= LO2 && m <= HI2 && m >= LO2 && rs > 0)) {
-    invalid(out); // beyond what this precision can represent even after rescaling
-    return;
+    return invalid(); // beyond what this precision can represent even after rescaling
   }
-  solveSphere(
+  const s = sphereKernel(
     ox * sL,
     oy * sL,
     oz * sL,
@@ -200,17 +232,26 @@ function solveSphereCareful(
     rs,
     tMin / st,
     tMax / st,
-    out,
   );
-  out.sD = sD;
-  out.sL = sL;
-  out.t0 = out.t0 * st;
-  out.t1 = out.t1 * st;
-  out.t = out.t * st;
-  if (out.code === HIT && out.t - out.t !== 0) {
-    out.code = out.t > 0 ? BEYOND : BEHIND; // |t| overflows: no representable hit
-    out.t = NaN;
-  }
+  const t = s.t * st;
+  // |t| overflows: no representable hit
+  const lost = s.code === HIT && t - t !== 0;
+  return {
+    code: lost ? (t > 0 ? BEYOND : BEHIND) : s.code,
+    t: lost ? NaN : t,
+    vx: lost ? NaN : s.vx,
+    vy: lost ? NaN : s.vy,
+    vz: lost ? NaN : s.vz,
+    len: lost ? NaN : s.len,
+    a: s.a,
+    halfB: s.halfB,
+    c: s.c,
+    disc: s.disc,
+    t0: s.t0 * st,
+    t1: s.t1 * st,
+    sD,
+    sL,
+  };
 }
 
 /** A power of two s with m·s near 1 (clamped so that s is a finite normal number). */
@@ -218,18 +259,21 @@ function pow2Inverse(m: number): number {
   return 2 ** Math.max(-POW2_LIMIT, Math.min(POW2_LIMIT, -Math.floor(Math.log2(m))));
 }
 
-function invalid(out: SphereSolution): void {
-  out.code = INVALID;
-  out.t = NaN;
-  out.t0 = NaN;
-  out.t1 = NaN;
-  out.a = NaN;
-  out.halfB = NaN;
-  out.c = NaN;
-  out.disc = NaN;
-  out.nx = NaN;
-  out.ny = NaN;
-  out.nz = NaN;
-  out.sD = 1;
-  out.sL = 1;
+function invalid(): SphereAnswer {
+  return {
+    code: INVALID,
+    t: NaN,
+    vx: NaN,
+    vy: NaN,
+    vz: NaN,
+    len: NaN,
+    a: NaN,
+    halfB: NaN,
+    c: NaN,
+    disc: NaN,
+    t0: NaN,
+    t1: NaN,
+    sD: 1,
+    sL: 1,
+  };
 }
