@@ -61,8 +61,9 @@ export function mat4Compose(translate: Vec3, rotateDeg: Vec3, scale: Vec3): numb
 }
 
 /**
- * The inverse of an affine object-to-world matrix, or null when it is singular, not affine
- * (last row ≠ 0 0 0 1), has a non-finite entry, or its inverse is not finite.
+ * The inverse of an affine object-to-world matrix, or null when it is singular (its determinant
+ * is within its own rounding error of zero), not affine (last row ≠ 0 0 0 1), has a non-finite
+ * entry, or its inverse is not finite.
  */
 export function mat4Invert(m: Mat4): number[] | null {
   if (!Array.isArray(m) && !ArrayBuffer.isView(m)) return null;
@@ -77,7 +78,15 @@ export function mat4Invert(m: Mat4): number[] | null {
   const c01 = -(d * j - g * h);
   const c02 = d * i - f * h;
   const det = a * c00 + b * c01 + c * c02;
-  if (det === 0 || !Number.isFinite(det)) return null;
+  // The same sum with every product in absolute value bounds its rounding error: |fl(det) − det|
+  // ≤ 5u·bound to first order (two products, a difference, a product, two sums). A det inside
+  // 8u·bound may be an exactly singular matrix (two equal rows) whose zero rounded to ~1e-16:
+  // its sign is not even known, so the matrix is singular as far as float64 can tell.
+  const bound =
+    Math.abs(a) * (Math.abs(f * j) + Math.abs(g * i)) +
+    Math.abs(b) * (Math.abs(d * j) + Math.abs(g * h)) +
+    Math.abs(c) * (Math.abs(d * i) + Math.abs(f * h));
+  if (!Number.isFinite(det) || Math.abs(det) <= 8 * Number.EPSILON * 0.5 * bound) return null;
   const inv = 1 / det;
   // inverse = adjugate / det (adjugate = transposed cofactor matrix), written row by row.
   const r00 = c00 * inv;
