@@ -1,13 +1,17 @@
 // npm run bench:preview — the ray-traced preview's speed in headless Chromium (WebGL2 on
 // SwiftShader, a CPU rasteriser: a real GPU is orders of magnitude faster), on the built page:
 //  - frames per second at 512×512 and 1280×720: each frame is drawn and waited for (a 1-pixel
-//    readback), so the number is work done, not frames queued;
-//  - time to first image: from navigation start to the preview's first drawn frame;
+//    readback after every draw), so the number is work done, not frames queued; the median of
+//    several batches, and the browser's CPU time per frame (all its processes, from /proc),
+//    which other work on a shared machine changes far less than the wall clock;
+//  - time to first image: from navigation start to the preview's first finished frame (a GPU
+//    fence), and when its draw was submitted;
+//  - that the preview renders on demand: no frame drawn while nothing changes;
 //  - the CPU fallback's full-frame time at 640×360 with 1 and 2 Web Workers (coarse pass
 //    included), the median of several runs.
 // Needs `npm run build -w site` first. Prints a table.
-import { spawn } from 'node:child_process';
-import { existsSync } from 'node:fs';
+import { execFileSync, spawn } from 'node:child_process';
+import { existsSync, readFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -16,7 +20,10 @@ const root = fileURLToPath(new URL('..', import.meta.url));
 const dist = `${root}site/${process.env.RAYHIT_DIST ?? 'dist'}/index.html`;
 const serveScript = `${root}site/serve.mjs`;
 const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+// A switch Chromium ignores, so that this run's browser processes can be found in /proc.
+const MARKER = `--rayhit-bench-preview=${process.pid}`;
 const ARGS = [
+  MARKER,
   '--headless=new',
   '--no-sandbox',
   '--disable-gpu',
@@ -25,7 +32,8 @@ const ARGS = [
   '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1',
   '--component-updater=url-source=http://127.0.0.1:9',
 ];
-const FRAMES = Number(process.env.PREVIEW_BENCH_FRAMES ?? 30);
+const FRAMES = Number(process.env.PREVIEW_BENCH_FRAMES ?? 10);
+const BATCHES = Number(process.env.PREVIEW_BENCH_BATCHES ?? 5);
 const CPU_RUNS = Number(process.env.PREVIEW_BENCH_CPU_RUNS ?? 5);
 const PREVIEW = '#pixels [data-probe="preview"]';
 
@@ -59,6 +67,42 @@ function serve() {
     });
     child.once('exit', (code) => reject(new Error(`serve.mjs exited with ${code}`)));
   });
+}
+
+/** CPU seconds (user + system) of this run's browser and all its descendants, or null. */
+function browserCpuSeconds() {
+  try {
+    const roots = execFileSync('pgrep', ['-f', '--', MARKER]).toString().trim().split(/\s+/);
+    const rows = execFileSync('ps', ['-eo', 'pid=,ppid='])
+      .toString()
+      .trim()
+      .split('\n')
+      .map((l) => l.trim().split(/\s+/));
+    const pids = new Set(roots);
+    for (let grew = true; grew;) {
+      grew = false;
+      for (const [pid, ppid] of rows) {
+        if (pids.has(ppid) && !pids.has(pid)) {
+          pids.add(pid);
+          grew = true;
+        }
+      }
+    }
+    let ticks = 0;
+    for (const pid of pids) {
+      try {
+        // Fields after "pid (comm) ": state is 0, utime 11, stime 12 (in clock ticks).
+        const f = readFileSync(`/proc/${pid}/stat`, 'utf8').split(') ')[1].split(' ');
+        ticks += Number(f[11]) + Number(f[12]);
+      } catch {
+        // The process ended between ps and the read: its time is gone with it.
+      }
+    }
+    const hz = Number(execFileSync('getconf', ['CLK_TCK']).toString().trim()) || 100;
+    return ticks / hz;
+  } catch {
+    return null;
+  }
 }
 
 const median = (xs) => {
@@ -100,6 +144,26 @@ async function main() {
     });
     const page = await context.newPage();
     await page.goto(server.url, { waitUntil: 'load' });
+    // The page lays out (and may load) a section only near the viewport, and the preview draws
+    // only when it has a size: scroll to it as a reader would once the page has settled (two
+    // idle periods in a row with 40 ms to spare), then time its first image.
+    const loaded = await page.evaluate(() => performance.now());
+    await page.evaluate(
+      () =>
+        new Promise((resolve) => {
+          let quiet = 0;
+          const check = (deadline) => {
+            quiet = deadline.timeRemaining() >= 40 ? quiet + 1 : 0;
+            if (quiet >= 2) resolve();
+            else requestIdleCallback(check, { timeout: 1000 });
+          };
+          requestIdleCallback(check, { timeout: 1000 });
+        }),
+    );
+    const scrolledAt = await page.evaluate(() => {
+      document.querySelector('#pixels').scrollIntoView({ block: 'start' });
+      return performance.now();
+    });
     await page.waitForFunction(
       (sel) => {
         const p = document.querySelector(sel)?.rayhitProbe;
@@ -110,12 +174,28 @@ async function main() {
     );
     const first = await page.evaluate((sel) => {
       const p = document.querySelector(sel).rayhitProbe;
-      return { ms: p.firstImageMs(), size: p.size(), path: p.path() };
+      return { ms: p.firstImageMs(), submit: p.firstSubmitMs(), size: p.size(), path: p.path() };
     }, PREVIEW);
     rows.push([
-      'time to first image (page load → first preview frame)',
+      'time to first image (scrolled into view → first frame finished, GPU fence)',
       `${first.size.width}×${first.size.height}`,
-      `${first.ms.toFixed(0)} ms`,
+      `${(first.ms - scrolledAt).toFixed(0)} ms (draw submitted after ` +
+        `${(first.submit - scrolledAt).toFixed(0)} ms; page loaded at ${loaded.toFixed(0)} ms, ` +
+        `scrolled at ${scrolledAt.toFixed(0)} ms from navigation)`,
+      first.path,
+    ]);
+
+    // On demand: nothing changes, so nothing may be drawn.
+    const idle = await page.evaluate(async (sel) => {
+      const p = document.querySelector(sel).rayhitProbe;
+      const before = p.renders();
+      await new Promise((r) => setTimeout(r, 2000));
+      return p.renders() - before;
+    }, PREVIEW);
+    rows.push([
+      'frames drawn in 2 s with nothing changing',
+      `${first.size.width}×${first.size.height}`,
+      `${idle}${idle === 0 ? ' (renders on demand)' : ' (NOT on demand)'}`,
       first.path,
     ]);
 
@@ -129,15 +209,25 @@ async function main() {
         (sel) => document.querySelector(sel).rayhitProbe.renderGpuFrames(2),
         PREVIEW,
       );
-      const ms = await page.evaluate(
-        ({ sel, n }) => document.querySelector(sel).rayhitProbe.renderGpuFrames(n),
-        { sel: PREVIEW, n: FRAMES },
-      );
-      const perFrame = ms / FRAMES;
+      const wall = [];
+      const cpu = [];
+      for (let i = 0; i < BATCHES; i++) {
+        const c0 = browserCpuSeconds();
+        const ms = await page.evaluate(
+          ({ sel, n }) => document.querySelector(sel).rayhitProbe.renderGpuFrames(n),
+          { sel: PREVIEW, n: FRAMES },
+        );
+        const c1 = browserCpuSeconds();
+        wall.push(ms / FRAMES);
+        if (c0 !== null && c1 !== null) cpu.push(((c1 - c0) * 1000) / FRAMES);
+      }
+      const perFrame = median(wall);
+      const cpuNote = cpu.length ? `, ${median(cpu).toFixed(0)} CPU-ms/frame` : '';
       rows.push([
-        `GPU preview (SwiftShader), ${FRAMES} frames`,
+        `GPU preview (SwiftShader), median of ${BATCHES} × ${FRAMES} frames`,
         `${w}×${h}`,
-        `${(1000 / perFrame).toFixed(1)} fps (${perFrame.toFixed(1)} ms/frame)`,
+        `${(1000 / perFrame).toFixed(1)} fps (${perFrame.toFixed(1)} ms/frame, best ` +
+          `${Math.min(...wall).toFixed(1)}${cpuNote})`,
         'gpu',
       ]);
     }

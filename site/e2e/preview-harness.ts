@@ -68,13 +68,22 @@ export async function serveDir(dir: string): Promise<Server> {
   };
 }
 
-/** Waits until the n-th preview on the page has drawn an image on `path` ('gpu' | 'cpu'). */
+/**
+ * Waits until the n-th preview on the page has drawn an image on `path` ('gpu' | 'cpu'). The
+ * page lays out a section only near the viewport (content-visibility) and the preview draws
+ * only once it has a size, so the preview (or, before it exists, #pixels) is scrolled into
+ * view first, as a reader would.
+ */
 export async function waitForPreview(
   page: Page,
   path: 'gpu' | 'cpu',
   index = 0,
   timeout = 60_000,
 ): Promise<void> {
+  await page.evaluate((index) => {
+    const el = document.querySelectorAll('[data-probe="preview"]')[index] ?? null;
+    (el ?? document.querySelector('#pixels'))?.scrollIntoView({ block: 'center' });
+  }, index);
   await page.waitForFunction(
     ({ path, index }) => {
       const el = document.querySelectorAll('[data-probe="preview"]')[index] as

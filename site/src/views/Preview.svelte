@@ -81,6 +81,8 @@
   let lostTimer: ReturnType<typeof setTimeout> | undefined;
   let raf = 0;
   let renders = 0;
+  /** When the first image's draw was submitted, and when it was finished (GPU fence or CPU). */
+  let firstSubmitMs: number | null = null;
   let firstImageMs: number | null = null;
   let lastCpu: CpuImage | null = null;
   let lastCpuFrame: Frame | null = null;
@@ -164,12 +166,17 @@
     });
   }
 
+  /** The GL canvas's drawing buffer at the frame's size (a resize clears it). */
+  function sizeGlCanvas(f: Frame): void {
+    if (glCanvas.width !== f.basis.width) glCanvas.width = f.basis.width;
+    if (glCanvas.height !== f.basis.height) glCanvas.height = f.basis.height;
+  }
+
   function draw(): void {
     if (cssW === 0 || cssH === 0) return;
     frameError = built.error;
     if (path === 'gpu' && gpu) {
-      if (glCanvas.width !== width) glCanvas.width = width;
-      if (glCanvas.height !== height) glCanvas.height = height;
+      sizeGlCanvas(frame);
       try {
         gpu.render(frame);
       } catch (err) {
@@ -179,7 +186,12 @@
         return;
       }
       renders++;
-      if (firstImageMs === null) firstImageMs = performance.now();
+      if (firstSubmitMs === null) {
+        firstSubmitMs = performance.now();
+        void gpu.whenFinished().then((t) => {
+          firstImageMs ??= t;
+        });
+      }
     } else if (path === 'cpu') {
       drawCpu();
     }
@@ -208,7 +220,8 @@
         }
         ctx.putImageData(out, 0, 0);
         renders++;
-        if (firstImageMs === null) firstImageMs = performance.now();
+        firstSubmitMs ??= performance.now();
+        firstImageMs ??= performance.now();
         if (pass === 'full') {
           lastCpu = img;
           lastCpuFrame = f;
@@ -235,7 +248,7 @@
     const gl = createContext(glCanvas);
     if (!gl) return false;
     try {
-      gpu = new GpuRenderer(gl);
+      gpu = new GpuRenderer(gl, frame);
     } catch (err) {
       gpu = null;
       useCpu(err instanceof Error ? err.message : 'the shader did not compile');
@@ -265,7 +278,7 @@
       return;
     }
     try {
-      gpu = new GpuRenderer(gl);
+      gpu = new GpuRenderer(gl, frame);
       path = 'gpu';
       cpuPass = null;
       schedule();
@@ -330,6 +343,7 @@
     renders: () => renders,
     cpuPasses: () => [...cpuPasses],
     firstImageMs: () => firstImageMs,
+    firstSubmitMs: () => firstSubmitMs,
     readData,
     readColour: () => (path === 'gpu' && gpu ? gpu.readColour(frame) : null),
     pixelRay: (col, row) => rayThroughPixel(basis, col, row),
@@ -337,6 +351,8 @@
     pick,
     renderGpuFrames: (n) => {
       if (!gpu) throw new Error('the GPU path is not active');
+      // The frame's size, even if the resize's own draw has not run yet.
+      sizeGlCanvas(frame);
       const one = new Uint8Array(4);
       const t0 = performance.now();
       for (let i = 0; i < n; i++) {
@@ -378,12 +394,25 @@
       dpr = Math.min(window.devicePixelRatio || 1, maxDpr);
     });
     ro.observe(wrap);
+    // The DPR also changes without a resize (the window moved to another screen).
+    let dprQuery: MediaQueryList | null = null;
+    const onDpr = (): void => {
+      dpr = Math.min(window.devicePixelRatio || 1, maxDpr);
+      watchDpr();
+    };
+    const watchDpr = (): void => {
+      dprQuery?.removeEventListener('change', onDpr);
+      dprQuery = window.matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
+      dprQuery.addEventListener('change', onDpr);
+    };
+    watchDpr();
     glCanvas.addEventListener('webglcontextlost', onLost);
     glCanvas.addEventListener('webglcontextrestored', onRestored);
     if (!startGpu()) useCpu('WebGL2 is not available in this browser');
     const detach = attachProbe(wrap, probe);
     return () => {
       ro.disconnect();
+      dprQuery?.removeEventListener('change', onDpr);
       detach();
       cancelAnimationFrame(raf);
       clearTimeout(lostTimer);

@@ -108,13 +108,16 @@ export class GpuRenderer {
 
   /**
    * Compiles the default program at once, so a driver that cannot compile the kernels is
-   * found here (the constructor throws with its log) rather than at the first frame.
+   * found here (the constructor throws with its log) rather than at the first frame. Then
+   * one pixel is drawn with it: a driver may build the pipeline only at the first draw
+   * (SwiftShader compiles the shader to machine code there, a few hundred ms), and this way
+   * that happens while the page loads, not when the preview first comes into view.
    */
   constructor(gl: WebGL2RenderingContext, first?: Frame) {
     this.gl = gl;
     this.#vao = gl.createVertexArray();
     gl.bindVertexArray(this.#vao);
-    this.#program(
+    const p = this.#program(
       first
         ? keyOf(first, 'colour')
         : {
@@ -127,6 +130,12 @@ export class GpuRenderer {
             shadowPlane: false,
           },
     );
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.viewport(0, 0, 1, 1);
+    gl.useProgram(p.program);
+    this.#used = p;
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.flush();
   }
 
   /** The program for a set of options, compiled on first use and kept. */
@@ -178,6 +187,29 @@ export class GpuRenderer {
     }
     this.#setUniforms(p, f);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
+  }
+
+  /**
+   * Resolves with performance.now() once the GPU has finished everything submitted so far (a
+   * fence, polled without blocking the page): when an image really exists, not when its draw
+   * call was queued.
+   */
+  whenFinished(): Promise<number> {
+    const gl = this.gl;
+    const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    gl.flush();
+    return new Promise((resolve) => {
+      const poll = (): void => {
+        const status = sync ? gl.clientWaitSync(sync, 0, 0) : gl.WAIT_FAILED;
+        if (status === gl.TIMEOUT_EXPIRED && !gl.isContextLost()) {
+          setTimeout(poll, 1);
+          return;
+        }
+        if (sync) gl.deleteSync(sync);
+        resolve(performance.now());
+      };
+      poll();
+    });
   }
 
   /** Draws the shaded image into the canvas's drawing buffer (sized by the caller). */

@@ -13,8 +13,13 @@ export interface PreviewProbe {
   renders(): number;
   /** The CPU path's passes drawn so far, in order. */
   cpuPasses(): ('coarse' | 'full')[];
-  /** performance.now() when the first image was drawn, or null. */
+  /**
+   * performance.now() when the first image was finished (the GPU's fence signalled, or the CPU
+   * path's first pass drawn), or null.
+   */
   firstImageMs(): number | null;
+  /** performance.now() when the first image's draw was submitted, or null. */
+  firstSubmitMs(): number | null;
   readData(): Promise<DataImage & { path: string }>;
   /** GPU path only: renders and reads back the shaded image (RGBA8, GL row order). */
   readColour(): Uint8Array | null;
@@ -22,7 +27,10 @@ export interface PreviewProbe {
   /** The pixel last picked (click or Enter) and the ray it proposed, or null. */
   picked(): { col: number; row: number; ray: PixelRay } | null;
   pick(col: number, row: number): void;
-  /** GPU path only: draws n frames, each waited for; returns the total milliseconds. */
+  /**
+   * GPU path only: draws n frames of the current frame's size, each waited for (a 1-pixel
+   * readback after every draw); returns the total milliseconds.
+   */
   renderGpuFrames(n: number): number;
   /**
    * Renders the current frame on the CPU with n workers (kept for later calls, so only the
