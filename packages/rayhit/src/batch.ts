@@ -1,6 +1,7 @@
 import { planeKernel, planeNormal } from './kernel/plane.js';
 import { sphereKernel } from './kernel/sphere.js';
 import type { Plane, Range, Sphere } from './types.js';
+import { isVec3Like } from './vec3.js';
 
 /** Many rays as a structure of arrays (all six the same length, Float64Array or Float32Array). */
 export interface RayBatch {
@@ -40,11 +41,6 @@ function checkBatch(rays: RayBatch, out: BatchOutput, start: number, end: number
   }
 }
 
-/** A number as it is; anything else NaN, which the kernels answer with invalid-input. */
-function num(x: unknown): number {
-  return typeof x === 'number' ? x : NaN;
-}
-
 /**
  * Intersects rays[start…end) with one sphere: the same kernel as intersectRaySphere, computed
  * in float64 whatever the storage type. No allocation per ray. Returns the number of hits.
@@ -63,16 +59,17 @@ export function intersectSphereBatch(
   const { t, reason, nx, ny, nz } = out;
   // The sphere's numbers once per batch, as doubles read from a Float64Array: optimised code
   // keeps those in registers, where an object's fields (small integer or boxed number) would be
-  // type-checked and converted again for every ray. A non-number is NaN: reason 6 for every ray.
+  // type-checked and converted again for every ray. Anything not a number: all NaN, reason 6.
   const c = sphere?.center;
-  const k = Float64Array.of(
-    num(c?.x),
-    num(c?.y),
-    num(c?.z),
-    num(sphere?.radius),
-    num(range?.tMin ?? 0),
-    num(range?.tMax ?? Infinity),
-  );
+  const r0 = sphere?.radius;
+  const tMin0 = range?.tMin ?? 0;
+  const tMax0 = range?.tMax ?? Infinity;
+  const ok =
+    isVec3Like(c) &&
+    typeof r0 === 'number' &&
+    typeof tMin0 === 'number' &&
+    typeof tMax0 === 'number';
+  const k = ok ? Float64Array.of(c.x, c.y, c.z, r0, tMin0, tMax0) : new Float64Array(6).fill(NaN);
   const cx = k[0] as number;
   const cy = k[1] as number;
   const cz = k[2] as number;
@@ -146,17 +143,14 @@ export function intersectPlaneBatch(
   const { t, reason, nx, ny, nz } = out;
   const p = plane?.point;
   const n = plane?.normal;
+  const tMin0 = range?.tMin ?? 0;
+  const tMax0 = range?.tMax ?? Infinity;
   // Doubles read from a Float64Array: see intersectSphereBatch.
-  const k = Float64Array.of(
-    num(p?.x),
-    num(p?.y),
-    num(p?.z),
-    num(n?.x),
-    num(n?.y),
-    num(n?.z),
-    num(range?.tMin ?? 0),
-    num(range?.tMax ?? Infinity),
-  );
+  const ok =
+    isVec3Like(p) && isVec3Like(n) && typeof tMin0 === 'number' && typeof tMax0 === 'number';
+  const k = ok
+    ? Float64Array.of(p.x, p.y, p.z, n.x, n.y, n.z, tMin0, tMax0)
+    : new Float64Array(8).fill(NaN);
   const px = k[0] as number;
   const py = k[1] as number;
   const pz = k[2] as number;

@@ -21,7 +21,6 @@ const HI2 = limits.HI2;
 const LO2 = limits.LO2;
 const POW2_LIMIT = limits.POW2_LIMIT;
 const HIT = 0;
-const NO_REAL_ROOTS = 3;
 const BEHIND = 4;
 const BEYOND = 5;
 const INVALID = 6;
@@ -95,7 +94,9 @@ function sphereRoots(
   tMin: number,
   tMax: number,
 ): SphereAnswer {
-  let code = NO_REAL_ROOTS;
+  // Reason codes as literals (REASON_CODE): each module constant costs bytecode, and the fast
+  // path must stay inside V8's inlining budget.
+  let code = 3; // no-real-roots
   let t = NaN;
   let t0 = NaN;
   let t1 = NaN;
@@ -111,31 +112,29 @@ function sphereRoots(
     t0 = Math.fround((qa < cq ? qa : cq) + 0); // + 0 turns a −0 root (c = 0) into 0
     t1 = Math.fround((qa < cq ? cq : qa) + 0);
     const near = t0 >= tMin && t0 <= tMax;
-    code = t1 < tMin ? BEHIND : BEYOND;
+    code = t1 < tMin ? 4 : 5; // behind : beyond
     if (near || (t1 >= tMin && t1 <= tMax)) {
       // Outward normal from P − C = f + (t − t_ca)·D, where t − t_ca is exactly ∓√Δ'/a: both
       // terms are of the sphere's size, so nothing cancels however far away it is (L + t·D
       // would). Divided by its own length so that it is unit even where f is inexact.
       const h = Math.fround((near ? -sqrtDisc : sqrtDisc) / a);
-      const px = Math.fround(fx + Math.fround(h * dx));
-      const py = Math.fround(fy + Math.fround(h * dy));
-      const pz = Math.fround(fz + Math.fround(h * dz));
+      vx = Math.fround(fx + Math.fround(h * dx));
+      vy = Math.fround(fy + Math.fround(h * dy));
+      vz = Math.fround(fz + Math.fround(h * dz));
       const norm = Math.fround(
         Math.sqrt(
           Math.fround(
-            Math.fround(Math.fround(px * px) + Math.fround(py * py)) + Math.fround(pz * pz),
+            Math.fround(Math.fround(vx * vx) + Math.fround(vy * vy)) + Math.fround(vz * vz),
           ),
         ),
       );
-      // r² underflowed beside |L|² (a sphere ~1e300 times smaller than its distance): no normal
-      code = INVALID;
+      // r² underflowed beside |L|² (a sphere ~1e300 times smaller than its distance): no
+      // normal, and len stays NaN
+      code = 6; // invalid-input
       if (norm > 0 && Math.fround(norm - norm) === 0) {
         t = near ? t0 : t1;
-        vx = px;
-        vy = py;
-        vz = pz;
         len = norm;
-        code = HIT;
+        code = 0; // hit
       }
     }
   }
