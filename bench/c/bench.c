@@ -37,7 +37,7 @@ static unsigned char *out_reason;
     {                                                                                              \
         const T *ox = r->o[0], *oy = r->o[1], *oz = r->o[2];                                       \
         const T *dx = r->d[0], *dy = r->d[1], *dz = r->d[2];                                       \
-        sphere_solution s = {K_INVALID, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, 1, 1};   \
+        sphere_solution s = {K_INVALID, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, 1, 1};\
         size_t hits = 0;                                                                           \
         for (size_t i = 0; i < r->n; i++) {                                                        \
             k_solve_sphere(ox[i], oy[i], oz[i], dx[i], dy[i], dz[i], cx, cy, cz, cr, 0.0, INFINITY, \
@@ -56,7 +56,7 @@ MIRROR_SPHERE(mirror_sphere_f32, float)
     {                                                                                              \
         const T *ox = r->o[0], *oy = r->o[1], *oz = r->o[2];                                       \
         const T *dx = r->d[0], *dy = r->d[1], *dz = r->d[2];                                       \
-        plane_solution s = {K_INVALID, NAN, NAN, NAN, NAN, NAN, NAN, 1};                           \
+        plane_solution s = {K_INVALID, NAN, NAN, NAN, 1};                                          \
         size_t hits = 0;                                                                           \
         for (size_t i = 0; i < r->n; i++) {                                                        \
             k_solve_plane(ox[i], oy[i], oz[i], dx[i], dy[i], dz[i], ppx, ppy, ppz, pnx, pny, pnz,   \

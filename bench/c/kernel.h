@@ -1,8 +1,10 @@
 /*
  * The rayhit TypeScript kernels (packages/rayhit/src/kernel/sphere.ts, plane.ts) transcribed to
  * C line for line, as the benchmark's "same algorithm in C" reference: the same fast-path range
- * test, the same RTG discriminant and stable roots, the same normal, the same power-of-two
- * rescaling path, and a caller-owned solution struct. Doubles throughout, whatever the storage.
+ * test, the same RTG discriminant and stable roots, the same normal vector P − C and its length
+ * (the batch, like the TypeScript one without normal arrays, never divides by it), the same
+ * power-of-two rescaling path, and the same answer struct (the plane's unit normal is not part
+ * of it: planeNormal, once per plane). Doubles throughout, whatever the storage.
  */
 #ifndef RAYHIT_BENCH_KERNEL_H
 #define RAYHIT_BENCH_KERNEL_H
@@ -21,12 +23,12 @@ enum { K_HIT = 0, K_PARALLEL = 1, K_IN_PLANE = 2, K_NO_REAL_ROOTS = 3, K_BEHIND 
 
 typedef struct {
     int code;
-    double t, nx, ny, nz, a, halfB, c, disc, t0, t1, sD, sL;
+    double t, vx, vy, vz, len, a, halfB, c, disc, t0, t1, sD, sL;
 } sphere_solution;
 
 typedef struct {
     int code;
-    double t, nx, ny, nz, denom, numer, sN;
+    double t, denom, numer, sN;
 } plane_solution;
 
 /* A power of two s with m·s near 1, clamped to a finite normal number (pow2Inverse). */
@@ -44,7 +46,7 @@ static void k_sphere_invalid(sphere_solution *out)
 {
     out->code = K_INVALID;
     out->t = out->t0 = out->t1 = out->a = out->halfB = out->c = out->disc = NAN;
-    out->nx = out->ny = out->nz = NAN;
+    out->vx = out->vy = out->vz = out->len = NAN;
     out->sD = out->sL = 1.0;
 }
 
@@ -76,39 +78,35 @@ static inline void k_solve_sphere(double ox, double oy, double oz, double dx, do
     out->disc = disc;
     out->sD = 1.0;
     out->sL = 1.0;
-    if (!(disc >= 0)) {
-        out->code = K_NO_REAL_ROOTS;
-        out->t = out->t0 = out->t1 = out->nx = out->ny = out->nz = NAN;
-        return;
-    }
-    double sqrtDisc = sqrt(disc);
-    double q = halfB >= 0 ? -(halfB + sqrtDisc) : sqrtDisc - halfB;
-    double qa = q / a;
-    double cq = q == 0 ? qa : c / q;
-    double t0 = (qa < cq ? qa : cq) + 0.0;
-    double t1 = (qa < cq ? cq : qa) + 0.0;
-    out->t0 = t0;
-    out->t1 = t1;
-    double t = t0 >= tMin && t0 <= tMax ? t0 : t1;
-    if (!(t >= tMin && t <= tMax)) {
+    out->code = K_NO_REAL_ROOTS;
+    out->t = out->t0 = out->t1 = out->vx = out->vy = out->vz = out->len = NAN;
+    if (disc >= 0) {
+        double sqrtDisc = sqrt(disc);
+        double q = halfB >= 0 ? -(halfB + sqrtDisc) : sqrtDisc - halfB;
+        double qa = q / a;
+        double cq = q == 0 ? qa : c / q;
+        double t0 = (qa < cq ? qa : cq) + 0.0;
+        double t1 = (qa < cq ? cq : qa) + 0.0;
+        int near = t0 >= tMin && t0 <= tMax;
+        out->t0 = t0;
+        out->t1 = t1;
         out->code = t1 < tMin ? K_BEHIND : K_BEYOND;
-        out->t = out->nx = out->ny = out->nz = NAN;
-        return;
+        if (near || (t1 >= tMin && t1 <= tMax)) {
+            /* P − C = f ∓ (√Δ'/a)·D; the unit normal is v / len */
+            double h = (near ? -sqrtDisc : sqrtDisc) / a;
+            double vx = fx + h * dx, vy = fy + h * dy, vz = fz + h * dz;
+            double norm = sqrt(vx * vx + vy * vy + vz * vz);
+            out->vx = vx;
+            out->vy = vy;
+            out->vz = vz;
+            out->code = K_INVALID;
+            if (norm > 0 && norm - norm == 0) {
+                out->t = near ? t0 : t1;
+                out->len = norm;
+                out->code = K_HIT;
+            }
+        }
     }
-    /* P − C = f ∓ (√Δ'/a)·D, divided by its own length */
-    double h = (t == t0 ? -sqrtDisc : sqrtDisc) / a;
-    double px = fx + h * dx, py = fy + h * dy, pz = fz + h * dz;
-    double len = sqrt(px * px + py * py + pz * pz);
-    if (!(len > 0 && len - len == 0)) {
-        out->code = K_INVALID;
-        out->t = out->nx = out->ny = out->nz = NAN;
-        return;
-    }
-    out->nx = px / len;
-    out->ny = py / len;
-    out->nz = pz / len;
-    out->t = t;
-    out->code = K_HIT;
 }
 
 static void k_solve_sphere_careful(double ox, double oy, double oz, double dx, double dy, double dz,
@@ -146,7 +144,7 @@ static void k_solve_sphere_careful(double ox, double oy, double oz, double dx, d
     out->t = out->t * st;
     if (out->code == K_HIT && out->t - out->t != 0) {
         out->code = out->t > 0 ? K_BEYOND : K_BEHIND;
-        out->t = NAN;
+        out->t = out->vx = out->vy = out->vz = out->len = NAN;
     }
 }
 
@@ -157,19 +155,15 @@ static int k_lossy(double a, double b) { return a != 0 && b != 0 && fabs(a * b) 
 static int k_tiny(double x) { return x != 0 && fabs(x) < K_MIN_NORMAL; }
 
 static inline void k_plane_t(double wx, double wy, double wz, double dx, double dy, double dz, double nx,
-                             double ny, double nz, double nn, double tMin, double tMax, double sN,
-                             plane_solution *out)
+                             double ny, double nz, double tMin, double tMax, double sN, plane_solution *out)
 {
     double denom = nx * dx + ny * dy + nz * dz;
     double numer = nx * wx + ny * wy + nz * wz;
-    double len = sqrt(nn);
     out->denom = denom;
     out->numer = numer;
     out->sN = sN;
-    out->nx = nx / len;
-    out->ny = ny / len;
-    out->nz = nz / len;
     out->t = NAN;
+    out->code = K_HIT;
     if (denom == 0) {
         out->code = numer == 0 ? K_IN_PLANE : K_PARALLEL;
         return;
@@ -178,10 +172,7 @@ static inline void k_plane_t(double wx, double wy, double wz, double dx, double 
     if (t - t != 0) out->code = K_PARALLEL;
     else if (t < tMin) out->code = K_BEHIND;
     else if (t > tMax) out->code = K_BEYOND;
-    else {
-        out->t = t + 0.0;
-        out->code = K_HIT;
-    }
+    else out->t = t + 0.0;
 }
 
 static void k_solve_plane_careful(double ox, double oy, double oz, double dx, double dy, double dz,
@@ -194,7 +185,7 @@ static void k_solve_plane_careful(double ox, double oy, double oz, double dx, do
                  isfinite(wy) && isfinite(wz);
     if (!finite || (dx == 0 && dy == 0 && dz == 0) || (nx == 0 && ny == 0 && nz == 0) || !(tMin <= tMax)) {
         out->code = K_INVALID;
-        out->t = out->nx = out->ny = out->nz = out->denom = out->numer = NAN;
+        out->t = out->denom = out->numer = NAN;
         out->sN = 1.0;
         return;
     }
@@ -208,11 +199,11 @@ static void k_solve_plane_careful(double ox, double oy, double oz, double dx, do
         k_lossy(my, vy) || k_lossy(mz, vz) || (dx != 0 && ex == 0) || (dy != 0 && ey == 0) ||
         (dz != 0 && ez == 0) || (wx != 0 && vx == 0) || (wy != 0 && vy == 0) || (wz != 0 && vz == 0)) {
         out->code = K_INVALID;
-        out->t = out->nx = out->ny = out->nz = out->denom = out->numer = NAN;
+        out->t = out->denom = out->numer = NAN;
         out->sN = 1.0;
         return;
     }
-    k_plane_t(vx, vy, vz, ex, ey, ez, mx, my, mz, mx * mx + my * my + mz * mz, tMin, tMax, sN * sW, out);
+    k_plane_t(vx, vy, vz, ex, ey, ez, mx, my, mz, tMin, tMax, sN * sW, out);
 }
 
 static inline void k_solve_plane(double ox, double oy, double oz, double dx, double dy, double dz, double px,
@@ -225,7 +216,7 @@ static inline void k_solve_plane(double ox, double oy, double oz, double dx, dou
     double ww = wx * wx + wy * wy + wz * wz;
     if (nn <= K_PLANE_HI2 && nn >= K_PLANE_LO2 && dd <= K_PLANE_HI2 && dd >= K_PLANE_LO2 && ww <= K_PLANE_HI2 &&
         tMin <= tMax)
-        k_plane_t(wx, wy, wz, dx, dy, dz, nx, ny, nz, nn, tMin, tMax, 1.0, out);
+        k_plane_t(wx, wy, wz, dx, dy, dz, nx, ny, nz, tMin, tMax, 1.0, out);
     else
         k_solve_plane_careful(ox, oy, oz, dx, dy, dz, px, py, pz, nx, ny, nz, tMin, tMax, out);
 }
