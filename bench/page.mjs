@@ -12,6 +12,9 @@
 //   registration order — A, the views' own render callbacks (three.js, plots), B — so B's
 //   start minus A's start is the canvas work. Work = (tDom − t0) + (tB − tA): handler start to
 //   DOM and canvas updated, without the idle wait for the frame. One event per frame.
+//   What is off screen catches up in one task after the paint (site/src/components/afterPaint.ts);
+//   it is not in that work, and is reported beside it: the 'rayhit:after-paint' User Timing
+//   measures that start after each event, summed per event (0 when there was none).
 // - Event Timing: trusted input from the DevTools protocol (keyboard presses on the radius
 //   field, on the sphere view's handle, and typed digits), observed with PerformanceObserver
 //   type 'event', durationThreshold 16 (the smallest allowed). Per interaction the longest
@@ -148,12 +151,20 @@ async function workPerInput(page, kind, runs) {
       if (!field || !view) throw new Error('bench: the sphere section has no radius field or view');
       const samples = [];
       const domSamples = [];
+      const starts = [];
+      const later = [];
+      const po = new PerformanceObserver((l) => {
+        for (const e of l.getEntries())
+          if (e.name === 'rayhit:after-paint') later.push({ start: e.startTime, ms: e.duration });
+      });
+      po.observe({ type: 'measure' });
       for (let i = 0; i < runs + 10; i++) {
         await frame();
         let tA = 0;
         let tB = 0;
         requestAnimationFrame(() => (tA = performance.now()));
         const t0 = performance.now();
+        if (i >= 10) starts.push(t0);
         if (kind === 'field') {
           field.value = String(1 + ((i % 20) + 1) / 100);
           field.dispatchEvent(new Event('input', { bubbles: true }));
@@ -178,7 +189,17 @@ async function workPerInput(page, kind, runs) {
           domSamples.push(tDom - t0);
         }
       }
-      return { samples, domSamples };
+      await frame();
+      await new Promise((r) => setTimeout(r, 0));
+      po.disconnect();
+      // Each measure belongs to the last event that started before it.
+      const afterPaint = starts.map(() => 0);
+      for (const m of later) {
+        let k = starts.length - 1;
+        while (k >= 0 && starts[k] > m.start) k--;
+        if (k >= 0) afterPaint[k] += m.ms;
+      }
+      return { samples, domSamples, afterPaint };
     },
     { kind, runs },
   );
@@ -272,6 +293,15 @@ try {
       '',
       null,
     );
+  const afterRow = (x) =>
+    row(
+      '  then, after the paint: off-screen catch-up (not in the work above)',
+      median(x.afterPaint),
+      quantile(x.afterPaint, 0.95),
+      undefined,
+      '',
+      null,
+    );
   const etRow = (name, xs, goal) =>
     row(
       name,
@@ -284,8 +314,10 @@ try {
   const rows = [
     work('main-thread work per input: radius field (input event)', field),
     dom(field),
+    afterRow(field),
     work('main-thread work per input: 3D handle (arrow key)', handle),
     dom(handle),
+    afterRow(handle),
     etRow('Event Timing duration, all trusted key input', allEt, true),
     etRow('  radius field arrow keys', et.field, false),
     etRow('  3D handle arrow keys', et.handle, false),

@@ -37,6 +37,9 @@
   let { distance = 4096 }: Props = $props();
 
   const RESTORE_WAIT_MS = 1500;
+  // A new distance is drawn once the slider rests this long: one pair costs a full GPU
+  // readback (hundreds of ms on a software GPU), which must not run on every step of a drag.
+  const SETTLE_MS = 150;
 
   // The distance in use: follows the prop, and the reader (or the probe) may set it. The slider
   // shows log10 of it.
@@ -50,6 +53,8 @@
   let mark = $state(false);
   let path = $state<'starting' | 'gpu' | 'gpu-lost' | 'cpu'>('starting');
   let counts = $state.raw<{
+    /** The distance these images and counts are for (the slider may have moved on). */
+    distance: number;
     textbook: WrongCount;
     rtg: WrongCount;
     hits: { textbook: Uint8Array; rtg: Uint8Array };
@@ -145,7 +150,8 @@
   }
 
   function draw(): void {
-    const scene = pairScene(current);
+    const distance = current;
+    const scene = pairScene(distance);
     const rays = shaderRays(scene.basis);
     const ref = referenceImage(scene, rays);
     if (path === 'gpu' && gpu) {
@@ -158,6 +164,7 @@
       paint(leftCanvas, images.textbook.colour, ct.mask);
       paint(rightCanvas, images.rtg.colour, cr.mask);
       counts = {
+        distance,
         textbook: ct,
         rtg: cr,
         hits: { textbook: images.textbook.image.hit, rtg: images.rtg.image.hit },
@@ -169,7 +176,7 @@
       const cr = countWrong(rt, ref);
       paint(leftCanvas, emulatedColour(scene, tb), ct.mask);
       paint(rightCanvas, emulatedColour(scene, rt), cr.mask);
-      counts = { textbook: ct, rtg: cr, hits: { textbook: tb.hit, rtg: rt.hit } };
+      counts = { distance, textbook: ct, rtg: cr, hits: { textbook: tb.hit, rtg: rt.hit } };
     } else return;
     renders++;
   }
@@ -182,12 +189,27 @@
     });
   }
 
+  let settle: ReturnType<typeof setTimeout> | undefined;
+  let drawnOnce = false;
+
+  // The marking and the path redraw at once; a new distance after the slider settles.
   $effect(() => {
-    void current;
     void mark;
     void path;
     schedule();
   });
+
+  $effect(() => {
+    void current;
+    if (!drawnOnce) {
+      drawnOnce = true;
+      return;
+    }
+    clearTimeout(settle);
+    settle = setTimeout(schedule, SETTLE_MS);
+  });
+
+  const stale = $derived(counts !== null && counts.distance !== current);
 
   function startGpu(): boolean {
     glCanvas = document.createElement('canvas');
@@ -236,7 +258,7 @@
         renders: () => renders,
         counts: () =>
           counts && {
-            distance: current,
+            distance: counts.distance,
             textbook: summary(counts.textbook, counts.hits.textbook),
             rtg: summary(counts.rtg, counts.hits.rtg),
           },
@@ -250,6 +272,7 @@
       detach();
       cancelAnimationFrame(raf);
       clearTimeout(lostTimer);
+      clearTimeout(settle);
       gpu?.dispose();
       gpu = null;
     };
@@ -281,7 +304,8 @@
       ></canvas>
       <figcaption>
         <strong>textbook</strong> b² − 4ac, float32:
-        <span data-testid="wrong-textbook">{counts ? pct(counts.textbook) : '…'}</span> of pixels wrong
+        <span data-testid="wrong-textbook">{counts && !stale ? pct(counts.textbook) : '…'}</span> of pixels
+        wrong
       </figcaption>
     </figure>
     <figure>
@@ -289,7 +313,7 @@
       ></canvas>
       <figcaption>
         <strong>RTG</strong> a(r² − |L − (b′/a)D|²), float32:
-        <span data-testid="wrong-rtg">{counts ? pct(counts.rtg) : '…'}</span> of pixels wrong
+        <span data-testid="wrong-rtg">{counts && !stale ? pct(counts.rtg) : '…'}</span> of pixels wrong
       </figcaption>
     </figure>
   </div>
