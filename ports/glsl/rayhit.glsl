@@ -105,32 +105,68 @@ float rayhitUnscaleFor(uint m) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Each query splits into halves: what depends on D only (RayhitDir), what depends on the
+// primitive and O only (rayhitPlaneFrom, rayhitSphereFrom), and the rest (…Solve), which gives
+// the same bits as computing it all at once — it is the same arithmetic, in the same order. A
+// caller whose rays share an origin or a direction computes that half once (the preview, in
+// its vertex shader); rayhitIntersect* compose the three, and the vectors test that.
+
+// The direction's half: D finite and not zero, and D scaled near 1 by an exact power of two.
+struct RayhitDir {
+  bool valid;
+  vec3 d; // D, scaled
+  float s; // the scale, 2^-eD
+};
+
+RayhitDir rayhitDir(vec3 d) {
+  uint m = rayhitMaxAbsBits(d);
+  float s = rayhitScaleFor(m);
+  return RayhitDir(rayhitFiniteBits(m) && m != 0u, d * s, s);
+}
+
+// ---------------------------------------------------------------------------------------------
 // Plane: (X − P0)·n = 0. t = n·(P0 − O) / (n·D). No epsilon on the denominator (an epsilon is
 // scale dependent): D·n == 0 exactly is parallel or in-plane, and a non-finite t is parallel.
 
-RayHit rayhitIntersectPlane(vec3 o, vec3 d, vec3 p0, vec3 n, float tMin, float tMax) {
+// The plane's half of a query, seen from O (what does not depend on D): the checks of O, P0
+// and n, n scaled near 1, its unit vector, and the numerator n·(P0 − O) scaled.
+struct RayhitPlaneFrom {
+  bool valid;
+  vec3 n; // n, scaled
+  vec3 normal; // n / |n|
+  float numer; // n·(P0 − O), in the scaled units of n and of P0 − O
+  float unscale; // 2^eW: undoes the scale of P0 − O
+};
+
+RayhitPlaneFrom rayhitPlaneFrom(vec3 o, vec3 p0, vec3 n) {
   vec3 w = p0 - o;
-  uint dMax = rayhitMaxAbsBits(d);
   uint nMax = rayhitMaxAbsBits(n);
   uint wMax = rayhitMaxAbsBits(w);
-  uint allMax = max(max(rayhitMaxAbsBits(o), rayhitMaxAbsBits(p0)), max(max(dMax, nMax), wMax));
-  bool valid = rayhitFiniteBits(allMax) && rayhitRangeValid(tMin, tMax) && dMax != 0u &&
-               nMax != 0u;
-  // Exact power-of-two scales bring d, n and w near 1 (w = 0, the origin at P0, stays 0, so
+  uint allMax = max(max(rayhitMaxAbsBits(o), rayhitMaxAbsBits(p0)), max(nMax, wMax));
+  // Exact power-of-two scales bring n and w near 1 (w = 0, the origin at P0, stays 0, so
   // numer = 0 and t = 0).
-  float sD = rayhitScaleFor(dMax);
   vec3 ns = n * rayhitScaleFor(nMax);
-  float denom = dot(ns, d * sD);
-  float numer = dot(ns, w * rayhitScaleFor(wMax));
-  // t = (numer / denom) · 2^ew · 2^-ed, as (numer / denom) · unscale(w) · scale(d).
-  float t = (numer / denom) * rayhitUnscaleFor(wMax) * sD;
+  return RayhitPlaneFrom(rayhitFiniteBits(allMax) && nMax != 0u, ns, normalize(ns),
+                         dot(ns, w * rayhitScaleFor(wMax)), rayhitUnscaleFor(wMax));
+}
+
+// The rest of the plane query, for the direction's half `dir` of the ray with direction d.
+RayHit rayhitPlaneSolve(RayhitPlaneFrom f, RayhitDir dir, vec3 d, float tMin, float tMax) {
+  bool valid = f.valid && dir.valid && rayhitRangeValid(tMin, tMax);
+  float denom = dot(f.n, dir.d);
+  // t = (numer / denom) · 2^eW · 2^-eD, as (numer / denom) · unscale(w) · scale(d).
+  float t = (f.numer / denom) * f.unscale * dir.s;
   int reason = !valid ? RAYHIT_INVALID_INPUT
-             : denom == 0.0 ? (numer == 0.0 ? RAYHIT_IN_PLANE : RAYHIT_PARALLEL)
+             : denom == 0.0 ? (f.numer == 0.0 ? RAYHIT_IN_PLANE : RAYHIT_PARALLEL)
              : !rayhitIsFinite(t) ? RAYHIT_PARALLEL
              : t < tMin ? RAYHIT_BEHIND
              : t > tMax ? RAYHIT_BEYOND
              : RAYHIT_HIT;
-  return rayhitResult(reason, t, normalize(ns), d);
+  return rayhitResult(reason, t, f.normal, d);
+}
+
+RayHit rayhitIntersectPlane(vec3 o, vec3 d, vec3 p0, vec3 n, float tMin, float tMax) {
+  return rayhitPlaneSolve(rayhitPlaneFrom(o, p0, n), rayhitDir(d), d, tMin, tMax);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -140,28 +176,43 @@ RayHit rayhitIntersectPlane(vec3 o, vec3 d, vec3 p0, vec3 n, float tMin, float t
 // distant sphere (WebGL2 has no fma, so this closest-point form is the one available).
 // Stable roots: q = −(b' + sign(b')·√Δ'), t0 = q/a, t1 = c/q, then ordered.
 
+// The sphere's half of a query, seen from O: the checks of O, C and r, and L = O − C and r
+// scaled by one power of two (they share units), with c = L·L − r² and r² in those units.
+struct RayhitSphereFrom {
+  bool valid;
+  vec3 l; // L = O − C, scaled
+  float r; // r, scaled like L
+  float rr; // r², scaled
+  float c; // L·L − r², scaled
+  float unscale; // 2^eL: undoes the scale of L
+};
+
+RayhitSphereFrom rayhitSphereFrom(vec3 o, vec3 c, float r) {
+  vec3 l = o - c;
+  uint rBits = floatBitsToUint(r);
+  uint lMax = max(rayhitMaxAbsBits(l), rBits); // the magnitude L and r share
+  uint allMax = max(max(rayhitMaxAbsBits(o), rayhitMaxAbsBits(c)), lMax);
+  float sL = rayhitScaleFor(lMax);
+  vec3 ls = l * sL;
+  float rs = r * sL;
+  float rr = rs * rs;
+  // rBits − 1 < 0x7f7fffff: r is a positive finite float (not ±0, negative, ∞ or NaN).
+  return RayhitSphereFrom(rayhitFiniteBits(allMax) && rBits - 1u < 0x7f7fffffu, ls, rs, rr,
+                          dot(ls, ls) - rr, rayhitUnscaleFor(lMax));
+}
+
 // Both sphere variants share the checks, the scaling and the choice of root.
 struct RayhitSphereInput {
   bool valid;
   vec3 l; // L = O − C, scaled
   vec3 d; // D, scaled
   float r; // radius, scaled like L
-  float back; // t = ts · back for a root ts of the scaled problem (a power of two)
+  float back; // t = ts · back for a root ts of the scaled problem: 2^eL · 2^-eD
 };
 
-RayhitSphereInput rayhitSphereInput(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
-  vec3 l = o - c;
-  uint dMax = rayhitMaxAbsBits(d);
-  uint rBits = floatBitsToUint(r);
-  uint lMax = max(rayhitMaxAbsBits(l), rBits); // the magnitude L and r share
-  uint allMax = max(max(rayhitMaxAbsBits(o), rayhitMaxAbsBits(c)), max(dMax, lMax));
-  // rBits − 1 < 0x7f7fffff: r is a positive finite float (not ±0, negative, ∞ or NaN).
-  bool valid = rayhitFiniteBits(allMax) && rBits - 1u < 0x7f7fffffu &&
-               rayhitRangeValid(tMin, tMax) && dMax != 0u;
-  // One scale for L and r (they share units), another for D: t = ts · 2^eL · 2^-eD.
-  float sL = rayhitScaleFor(lMax);
-  float sD = rayhitScaleFor(dMax);
-  return RayhitSphereInput(valid, l * sL, d * sD, r * sL, rayhitUnscaleFor(lMax) * sD);
+RayhitSphereInput rayhitSphereInput(RayhitSphereFrom f, RayhitDir dir, float tMin, float tMax) {
+  return RayhitSphereInput(f.valid && dir.valid && rayhitRangeValid(tMin, tMax), f.l, dir.d, f.r,
+                           f.unscale * dir.s);
 }
 
 // The smallest root of the ordered scaled roots in [tMin, tMax], or why there is none; the
@@ -184,13 +235,14 @@ RayHit rayhitSphereChoose(RayhitSphereInput s, bool realRoots, float ts0, float 
   return rayhitResult(reason, t, normalize(in0 ? n0 : n1), d);
 }
 
-RayHit rayhitIntersectSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
-  RayhitSphereInput s = rayhitSphereInput(o, d, c, r, tMin, tMax);
+// The rest of the sphere query, for the direction's half `dir` of the ray with direction d.
+RayHit rayhitSphereSolve(RayhitSphereFrom f, RayhitDir dir, vec3 d, float tMin, float tMax) {
+  RayhitSphereInput s = rayhitSphereInput(f, dir, tMin, tMax);
   float a = dot(s.d, s.d);
   float halfB = dot(s.d, s.l);
-  float cc = dot(s.l, s.l) - s.r * s.r;
+  float cc = f.c;
   vec3 closest = s.l - (halfB / a) * s.d; // from C to the ray's closest point
-  float disc = a * (s.r * s.r - dot(closest, closest));
+  float disc = a * (f.rr - dot(closest, closest));
   float sqrtDisc = sqrt(max(disc, 0.0));
   // sign(0) is 0 in GLSL; the formula wants +1 there.
   float q = -(halfB + (halfB >= 0.0 ? sqrtDisc : -sqrtDisc));
@@ -205,6 +257,10 @@ RayHit rayhitIntersectSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float 
   return rayhitSphereChoose(s, disc >= 0.0, ts0, ts1, closest - h, closest + h, d, tMin, tMax);
 }
 
+RayHit rayhitIntersectSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
+  return rayhitSphereSolve(rayhitSphereFrom(o, c, r), rayhitDir(d), d, tMin, tMax);
+}
+
 // The textbook variant, kept for the precision comparison only: b = 2 D·L, Δ = b² − 4ac and
 // t = (−b ± √Δ) / 2a. For a small sphere far away b² and 4ac agree in every float32 digit and
 // Δ is rounding noise, so hits become misses and misses hits. Same range rule and scaling as
@@ -215,10 +271,11 @@ RayHit rayhitIntersectSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float 
 // where the two rules agree pixel for pixel (site/src/views/preview/preview.test.ts), and the
 // vectors check that this variant fails only far-sphere cases (ports/glsl/test/run.mjs).
 RayHit rayhitIntersectSphereTextbook(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
-  RayhitSphereInput s = rayhitSphereInput(o, d, c, r, tMin, tMax);
+  RayhitSphereFrom f = rayhitSphereFrom(o, c, r);
+  RayhitSphereInput s = rayhitSphereInput(f, rayhitDir(d), tMin, tMax);
   float a = dot(s.d, s.d);
   float b = 2.0 * dot(s.d, s.l);
-  float cc = dot(s.l, s.l) - s.r * s.r;
+  float cc = f.c;
   float disc = b * b - 4.0 * a * cc;
   float sqrtDisc = sqrt(max(disc, 0.0));
   float ts0 = (-b - sqrtDisc) / (2.0 * a);

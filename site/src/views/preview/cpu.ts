@@ -128,7 +128,8 @@ function occluded(
     solveSphere(px, py, pz, L.x, L.y, L.z, c.x, c.y, c.z, f.radius, tMin, Infinity, sSol);
   }
   if (sSol.code === HIT) return true;
-  if (!f.plane) return false;
+  // Where frame.ts proved that no shadow ray can find the plane, the shader skips it too.
+  if (!f.plane || !f.shadowPlane) return false;
   const { point: q, normal: n } = f.plane;
   solvePlane(px, py, pz, L.x, L.y, L.z, q.x, q.y, q.z, n.x, n.y, n.z, tMin, Infinity, pSol);
   return pSol.code === HIT;

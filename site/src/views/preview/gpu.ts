@@ -2,7 +2,7 @@
 // the canvas; the data program (same tracer, integer output) fills an RGBA32UI target that is
 // read back for the precision counts and the tests.
 import type { Frame } from './frame';
-import { fragmentSource, programKeyString, VERTEX_SOURCE, type ProgramKey } from './shader';
+import { fragmentSource, programKeyString, vertexSource, type ProgramKey } from './shader';
 
 /** Per pixel, GL row order (row 0 at the bottom): t (0 on a miss), primitive id, shadow flag. */
 export interface DataImage {
@@ -60,11 +60,11 @@ function compile(gl: WebGL2RenderingContext, type: number, source: string): WebG
   return shader;
 }
 
-function link(gl: WebGL2RenderingContext, fragment: string): Program {
+function link(gl: WebGL2RenderingContext, k: ProgramKey): Program {
   const program = gl.createProgram();
   if (!program) throw new Error('WebGL2: createProgram failed (context lost?)');
-  const vs = compile(gl, gl.VERTEX_SHADER, VERTEX_SOURCE);
-  const fs = compile(gl, gl.FRAGMENT_SHADER, fragment);
+  const vs = compile(gl, gl.VERTEX_SHADER, vertexSource(k));
+  const fs = compile(gl, gl.FRAGMENT_SHADER, fragmentSource(k));
   gl.attachShader(program, vs);
   gl.attachShader(program, fs);
   gl.linkProgram(program);
@@ -143,7 +143,7 @@ export class GpuRenderer {
     const key = programKeyString(k);
     let p = this.#programs.get(key);
     if (!p) {
-      p = link(this.gl, fragmentSource(k));
+      p = link(this.gl, k);
       this.#programs.set(key, p);
     }
     return p;

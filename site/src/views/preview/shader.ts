@@ -3,25 +3,48 @@
 import rayhitGlsl from '../../../../ports/glsl/rayhit.glsl?raw';
 import { shadingGlsl } from './shading';
 
-export const VERTEX_SOURCE = `#version 300 es
+// What every pixel's primary rays share (the eye) and every shadow ray shares (the light's
+// direction) is the same for the whole image, so the vertex shader computes those halves of
+// the queries once per vertex with the very functions rayhitIntersect* compose (rayhit.glsl),
+// and hands them over as flat varyings (passed as they are, bit for bit). SwiftShader would
+// otherwise recompute them for every pixel: about a sixth of the frame.
+const SCENE_UNIFORMS = `
+uniform vec3 uEye;
+uniform vec3 uCenter;
+uniform float uRadius;
+uniform vec3 uPlanePoint;
+uniform vec3 uPlaneNormal;
+uniform vec3 uLight; // unit, towards the light
+`;
+
+const VERTEX_MAIN = `
+flat out vec4 vSphereL; // rayhitSphereFrom(uEye, …): l, r
+flat out vec4 vSphereC; // rr, c, unscale
+flat out vec4 vPlaneN; // rayhitPlaneFrom(uEye, …): n, numer
+flat out vec4 vPlaneUnit; // normal, unscale
+flat out vec4 vLight; // rayhitDir(uLight): d, s
+flat out uint vValid; // bit 0 sphere, 1 plane, 2 light
 // One triangle that covers the viewport; no vertex buffers.
 void main() {
   vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
   gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+  RayhitSphereFrom s = rayhitSphereFrom(uEye, uCenter, uRadius);
+  RayhitPlaneFrom q = rayhitPlaneFrom(uEye, uPlanePoint, uPlaneNormal);
+  RayhitDir l = rayhitDir(uLight);
+  vSphereL = vec4(s.l, s.r);
+  vSphereC = vec4(s.rr, s.c, s.unscale, 0.0);
+  vPlaneN = vec4(q.n, q.numer);
+  vPlaneUnit = vec4(q.normal, q.unscale);
+  vLight = vec4(l.d, l.s);
+  vValid = (s.valid ? 1u : 0u) | (q.valid ? 2u : 0u) | (l.valid ? 4u : 0u);
 }
 `;
 
 const TRACER = `
-uniform vec3 uEye;
 uniform vec3 uBase; // primary direction = uBase + x·uDx + y·uDy at gl_FragCoord (camera.ts)
 uniform vec3 uDx;
 uniform vec3 uDy;
-uniform vec3 uCenter;
-uniform float uRadius;
 uniform mat4 uWorldToObject; // SHAPE 1: the unit sphere placed by M, given M⁻¹
-uniform vec3 uPlanePoint;
-uniform vec3 uPlaneNormal;
-uniform vec3 uLight; // unit, towards the light
 uniform float uSphereScale; // |C| + r (the ellipsoid: |M's translation| + its largest axis)
 uniform float uPlaneScale; // |P₀|
 uniform float uEyeLength; // |E|
@@ -30,30 +53,53 @@ uniform float uPixelSize; // ‖Δx‖
 // SHADOW_PLANE), one program per combination: SwiftShader runs both sides of every branch,
 // so a dead path would cost as much as a live one.
 
+flat in vec4 vSphereL;
+flat in vec4 vSphereC;
+flat in vec4 vPlaneN;
+flat in vec4 vPlaneUnit;
+flat in vec4 vLight;
+flat in uint vValid;
+
+// The halves the vertex shader computed (see VERTEX_MAIN).
+RayhitSphereFrom eyeSphere() {
+  return RayhitSphereFrom((vValid & 1u) != 0u, vSphereL.xyz, vSphereL.w, vSphereC.x, vSphereC.y,
+                          vSphereC.z);
+}
+
+RayhitPlaneFrom eyePlane() {
+  return RayhitPlaneFrom((vValid & 2u) != 0u, vPlaneN.xyz, vPlaneUnit.xyz, vPlaneN.w,
+                         vPlaneUnit.w);
+}
+
+RayhitDir lightDir() {
+  return RayhitDir((vValid & 4u) != 0u, vLight.xyz, vLight.w);
+}
+
 float rayhitInfinity() {
   return uintBitsToFloat(0x7f800000u);
 }
 
-RayHit traceSphere(vec3 o, vec3 d, float tMin, float tMax) {
+// A primary ray (from the eye): the eye's halves of the queries come from the vertex shader.
+RayHit primarySphere(vec3 o, vec3 d, RayhitDir dir, float tMin, float tMax) {
 #if SHAPE == 1
   return rayhitIntersectTransformedSphere(o, d, uWorldToObject, tMin, tMax);
 #elif VARIANT == 1
   return rayhitIntersectSphereTextbook(o, d, uCenter, uRadius, tMin, tMax);
 #else
-  return rayhitIntersectSphere(o, d, uCenter, uRadius, tMin, tMax);
+  return rayhitSphereSolve(eyeSphere(), dir, d, tMin, tMax);
 #endif
 }
 
-RayHit tracePlane(vec3 o, vec3 d, float tMin, float tMax) {
+RayHit primaryPlane(vec3 d, RayhitDir dir, float tMin, float tMax) {
 #if PLANE_ON == 1
-  return rayhitIntersectPlane(o, d, uPlanePoint, uPlaneNormal, tMin, tMax);
+  return rayhitPlaneSolve(eyePlane(), dir, d, tMin, tMax);
 #else
   return rayhitMiss(RAYHIT_PARALLEL);
 #endif
 }
 
-// The nearest primitive along the ray; on a tie the sphere wins (the CPU path does the same).
-// Selects, not branches: see the note on shape in rayhit.glsl.
+// The nearest primitive along the primary ray; on a tie the sphere wins (the CPU path does the
+// same). Selects, not branches: see the note on shape in rayhit.glsl.
 struct Nearest {
   int prim;
   float t;
@@ -62,20 +108,30 @@ struct Nearest {
 };
 
 Nearest traceScene(vec3 o, vec3 d, float tMin, float tMax) {
-  RayHit s = traceSphere(o, d, tMin, tMax);
-  RayHit p = tracePlane(o, d, tMin, tMax);
+  RayhitDir dir = rayhitDir(d);
+  RayHit s = primarySphere(o, d, dir, tMin, tMax);
+  RayHit p = primaryPlane(d, dir, tMin, tMax);
   bool useSphere = s.hit && (!p.hit || s.t <= p.t);
   int prim = useSphere ? PRIM_SPHERE : p.hit ? PRIM_PLANE : PRIM_NONE;
   return Nearest(prim, useSphere ? s.t : p.t, useSphere ? s.normal : p.normal,
                  useSphere ? s.frontFace : p.frontFace);
 }
 
-// Whether anything lies on the ray within [tMin, tMax]: all a shadow ray needs to know. The
-// plane is left out where frame.ts planeCanShadow proved that no shadow ray can find it.
-bool occluded(vec3 o, vec3 d, float tMin, float tMax) {
-  bool bySphere = traceSphere(o, d, tMin, tMax).hit;
+// Whether anything lies on the shadow ray from o towards the light within [tMin, tMax]: all a
+// shadow ray needs to know. The light's half comes from the vertex shader. The plane is left
+// out where frame.ts planeCanShadow proved that no shadow ray can find it.
+bool occluded(vec3 o, float tMin, float tMax) {
+#if SHAPE == 1
+  bool bySphere = rayhitIntersectTransformedSphere(o, uLight, uWorldToObject, tMin, tMax).hit;
+#elif VARIANT == 1
+  bool bySphere = rayhitIntersectSphereTextbook(o, uLight, uCenter, uRadius, tMin, tMax).hit;
+#else
+  bool bySphere =
+      rayhitSphereSolve(rayhitSphereFrom(o, uCenter, uRadius), lightDir(), uLight, tMin, tMax).hit;
+#endif
 #if SHADOW_PLANE == 1
-  return bySphere || tracePlane(o, d, tMin, tMax).hit;
+  return bySphere || rayhitPlaneSolve(rayhitPlaneFrom(o, uPlanePoint, uPlaneNormal), lightDir(),
+                                      uLight, tMin, tMax).hit;
 #else
   return bySphere;
 #endif
@@ -124,7 +180,7 @@ Shaded shadePixel(vec2 frag) {
     float s = uEyeLength + length(p) + (h.prim == PRIM_SPHERE ? uSphereScale : uPlaneScale);
     float tMin = SPAWN_K * spawnUlp(s) / nDotL;
 #endif
-    shadowed = occluded(p, uLight, tMin, rayhitInfinity());
+    shadowed = occluded(p, tMin, rayhitInfinity());
   }
 #endif
   vec3 cell = floor(p);
@@ -173,9 +229,8 @@ export function programKeyString(k: ProgramKey): string {
   return `${k.kind}:${k.shape}${k.variant}${+k.plane}${+k.shadows}${+k.naiveShadow}${+k.shadowPlane}`;
 }
 
-/** The fragment source of one program: the colour image or the data image. */
-export function fragmentSource(k: ProgramKey): string {
-  const defines = [
+function defines(k: ProgramKey): string {
+  return [
     `#define SHAPE ${k.shape}`,
     `#define VARIANT ${k.variant}`,
     `#define PLANE_ON ${+k.plane}`,
@@ -183,6 +238,15 @@ export function fragmentSource(k: ProgramKey): string {
     `#define NAIVE_SHADOW ${+k.naiveShadow}`,
     `#define SHADOW_PLANE ${+k.shadowPlane}`,
   ].join('\n');
+}
+
+/** The vertex source of one program: the full-screen triangle and the image's shared halves. */
+export function vertexSource(k: ProgramKey): string {
+  return [HEADER, defines(k), rayhitGlsl, SCENE_UNIFORMS, VERTEX_MAIN].join('\n');
+}
+
+/** The fragment source of one program: the colour image or the data image. */
+export function fragmentSource(k: ProgramKey): string {
   const main = k.kind === 'colour' ? COLOUR_MAIN : DATA_MAIN;
-  return [HEADER, defines, rayhitGlsl, shadingGlsl(), TRACER, main].join('\n');
+  return [HEADER, defines(k), rayhitGlsl, SCENE_UNIFORMS, shadingGlsl(), TRACER, main].join('\n');
 }
