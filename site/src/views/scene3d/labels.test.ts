@@ -102,6 +102,51 @@ describe('LabelLayer', () => {
     expect(pos(hitLabel)[1]).toBeGreaterThanOrEqual(98 + 15);
   });
 
+  it('spreads a crowd at one anchor over free lines below, above and to the left', () => {
+    // Seen on a phone in the transform preset: hit, normal, window and M·n (wrong) near one point.
+    const root = fakeRoot(360, 360);
+    const layer = new LabelLayer(root as unknown as HTMLElement);
+    const texts = ['ellipsoid hit t = 3.08', 'plane hit t = 3.87', 'normal', 'M·n (wrong)'];
+    const labels = [
+      spec('P₀', 'handle', { handle: 'P0' }),
+      ...texts.map((t, i) => spec(t, i < 2 ? 'marker' : 'note')),
+      ...Array.from({ length: 14 }, (_, i) => spec(`note ${i}`, 'note')),
+    ];
+    layer.place({ labels, labelPoints: labels.map(() => at(250, 340)) });
+    const boxes = root.children
+      .filter((c) => !c.hidden)
+      .map((c) => {
+        const [x, y] = pos(c);
+        const m = /^(-?\d+)px 0 0 (-?\d+)px$/.exec(c.style.margin)!;
+        const h = c.className.includes('handle') ? 19 : 16;
+        return { t: c.textContent, x: x + Number(m[2]), y: y + Number(m[1]), w: c.offsetWidth, h };
+      });
+    // Every marker is shown, and no two shown boxes overlap; the view keeps them all inside.
+    for (const t of texts.slice(0, 2)) expect(boxes.map((b) => b.t)).toContain(t);
+    for (const [i, a] of boxes.entries())
+      for (const b of boxes.slice(i + 1)) {
+        const apart = a.x + a.w <= b.x || b.x + b.w <= a.x || a.y + a.h <= b.y || b.y + b.h <= a.y;
+        expect(apart, `"${a.t}" and "${b.t}"`).toBe(true);
+      }
+    for (const b of boxes) {
+      expect(b.x).toBeGreaterThanOrEqual(2);
+      expect(b.x + b.w).toBeLessThanOrEqual(358);
+      expect(b.y + b.h).toBeLessThanOrEqual(358);
+    }
+    // Some notes found no free line near the anchor and were dropped rather than stacked.
+    expect(root.children.filter((c) => c.hidden).length).toBeGreaterThan(0);
+    expect(boxes.some((b) => b.x + b.w <= 250)).toBe(true); // one went to the left
+  });
+
+  it('puts a handle label that the right edge pushes onto its dot left of the handle', () => {
+    const root = fakeRoot(300, 200);
+    const layer = new LabelLayer(root as unknown as HTMLElement);
+    layer.place({ labels: [spec('P₀', 'handle', { handle: 'P0' })], labelPoints: [at(295, 100)] });
+    const s = root.children[0]!;
+    const x = pos(s)[0] + 9; // the box's left edge (the margin adds 9 px)
+    expect(x + s.offsetWidth).toBeLessThanOrEqual(295 - 9 - 4);
+  });
+
   it('drops a tick label that would cover a marker label', () => {
     const root = fakeRoot(600, 400);
     const layer = new LabelLayer(root as unknown as HTMLElement);

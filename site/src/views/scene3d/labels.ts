@@ -4,8 +4,12 @@
 
 import type { RenderReport } from './SceneRenderer';
 
-/** Line height (px): a label covering an earlier one moves down by this much. */
-const CROWD_Y = 15;
+/** Line height (px): a label covering an earlier one moves a line down or up. */
+const CROWD_Y = 16;
+/** Box heights (px) of each kind of label (font size × 1.2 + padding), for overlap tests. */
+const HEIGHT = { handle: 19, marker: 16, tick: 15, note: 16 } as const;
+/** Vertical steps tried for a crowded label, nearest first: 0, +1, −1, +2, −2 … ±5 lines. */
+const STEPS = [0, 1, -1, 2, -2, 3, -3, 4, -4, 5, -5];
 
 /** Where each kind of label sits relative to its anchor (px): boxes and drawing agree. */
 const OFFSET = {
@@ -32,10 +36,10 @@ export class LabelLayer {
     const shown: Array<{
       s: HTMLSpanElement;
       o: { readonly x: number; readonly y: number };
-      x: number;
-      y: number;
-      handle: boolean;
-      tick: boolean;
+      /** The anchor, in canvas pixels. */
+      ax: number;
+      ay: number;
+      cls: keyof typeof OFFSET;
     }> = [];
     this.spans.forEach((s, i) => {
       const l = r.labels[i];
@@ -63,14 +67,7 @@ export class LabelLayer {
       // The offset goes in the margin, so the transform stays the anchor (plus any nudge).
       const margin = `${o.y}px 0 0 ${o.x}px`;
       if (s.style.margin !== margin) s.style.margin = margin;
-      shown.push({
-        s,
-        o,
-        x: p.x + o.x,
-        y: p.y + o.y,
-        handle: l.cls === 'handle',
-        tick: l.cls === 'tick',
-      });
+      shown.push({ s, o, ax: p.x, ay: p.y, cls: l.cls });
     });
     const W = this.root.clientWidth;
     const H = this.root.clientHeight;
@@ -83,36 +80,52 @@ export class LabelLayer {
       this.measured.set(s, { key, w });
       return w;
     });
-    const placed: Array<{ x: number; y: number; w: number }> = [];
+    type Box = { x: number; y: number; w: number; h: number };
+    const placed: Box[] = [];
     // Handle dots are obstacles too: a label over a handle would hide what to grab.
-    const dots = shown
-      .filter((l) => l.handle)
-      .map(({ x, y }) => ({ x: x - OFFSET.handle.x - 9, y: y - OFFSET.handle.y - 8, w: 18 }));
-    const hit = (x: number, y: number, w: number, q: { x: number; y: number; w: number }) =>
-      x < q.x + q.w + 4 && q.x < x + w + 4 && Math.abs(q.y - y) < CROWD_Y;
-    const covers = (x: number, y: number, w: number, handle: boolean): boolean =>
-      placed.some((q) => hit(x, y, w, q)) || (!handle && dots.some((q) => hit(x, y, w, q)));
+    const dots: Box[] = shown
+      .filter((l) => l.cls === 'handle')
+      .map(({ ax, ay }) => ({ x: ax - 9, y: ay - 9, w: 18, h: 18 }));
+    const hit = (a: Box, q: Box): boolean =>
+      a.x < q.x + q.w + 4 && q.x < a.x + a.w + 4 && a.y < q.y + q.h && q.y < a.y + a.h;
+    const covers = (a: Box, handle: boolean): boolean =>
+      placed.some((q) => hit(a, q)) || (!handle && dots.some((q) => hit(a, q)));
     // Keep the text inside the view.
     const clampX = (x: number, w: number): number =>
       W > 0 ? Math.max(2, Math.min(x, W - w - 2)) : x;
-    const clampY = (y: number): number => (H > 0 ? Math.max(2, Math.min(y, H - 18)) : y);
-    shown.forEach(({ s, o, x: x0, y: y0, handle, tick }, i) => {
+    const clampY = (y: number, h: number): number =>
+      H > 0 ? Math.max(2, Math.min(y, H - h - 2)) : y;
+    shown.forEach(({ s, o, ax, ay, cls }, i) => {
       const w = widths[i] ?? 0;
-      let x = clampX(x0, w);
-      let y = clampY(y0);
+      const h = HEIGHT[cls];
+      const at = (x: number, y: number): Box => ({ x: clampX(x, w), y: clampY(y, h), w, h });
+      let box = at(ax + o.x, ay + o.y);
       // A tick label that would cover anything is dropped: it is the least needed text.
-      if (tick && covers(x, y, w, false)) {
+      if (cls === 'tick' && covers(box, false)) {
         s.hidden = true;
         return;
       }
-      // Handle labels step right past one another (two handles can share a point); other
-      // labels step down past any label they would cover.
-      for (let k = 0; k < 6 && covers(x, y, w, handle); k++) {
-        if (handle) x = clampX(x + w + 6, w);
-        else y = clampY(y + CROWD_Y);
+      if (cls === 'handle') {
+        // Handle labels step right past one another (two handles can share a point).
+        for (let k = 0; k < 6 && covers(box, true); k++) box = at(box.x + w + 6, box.y);
+        // Pushed back over a dot by the view's right edge: to the left of the handle instead.
+        const flip = at(ax - o.x - w - 6, box.y);
+        if (box.x < ax + o.x && dots.some((q) => hit(box, q)) && !covers(flip, false)) box = flip;
+      } else if (covers(box, false)) {
+        // Other labels try lines below and above their anchor, then the same on its left.
+        const left = ax - o.x - w;
+        const free = [ax + o.x, left]
+          .flatMap((x) => STEPS.map((k) => at(x, ay + o.y + k * CROWD_Y)))
+          .find((b) => !covers(b, false));
+        // With no free place a note goes (overlapping text reads as neither); a marker stays.
+        if (!free && cls === 'note') {
+          s.hidden = true;
+          return;
+        }
+        box = free ?? box;
       }
-      placed.push({ x, y, w });
-      s.style.transform = `translate(${(x - o.x).toFixed(1)}px, ${(y - o.y).toFixed(1)}px)`;
+      placed.push(box);
+      s.style.transform = `translate(${(box.x - o.x).toFixed(1)}px, ${(box.y - o.y).toFixed(1)}px)`;
     });
   }
 
