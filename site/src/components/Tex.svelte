@@ -29,8 +29,8 @@
     o.observe(el);
   }
 
-  // Formulas farther than half a screen from the viewport: an edit re-typesets them after the
-  // paint. Until the observer first reports, a formula counts as near (typeset at once).
+  // Formulas more than 64 px off the viewport: an edit re-typesets them after the paint (a
+  // frame later, one task for all). Until the observer first reports, a formula counts as near.
   const far = new WeakSet<Element>();
   let nearness: IntersectionObserver | null = null;
 
@@ -42,7 +42,7 @@
           else far.add(e.target);
         }
       },
-      { rootMargin: '50% 0px' },
+      { rootMargin: '64px 0px' },
     );
     return nearness;
   }

@@ -8,7 +8,7 @@ import { afterPaint } from './afterPaint';
 import type { Scene } from '../state/scene';
 
 /** How far outside the viewport a section still counts as near (it is typeset before it shows). */
-const NEAR_MARGIN = '50% 0px';
+const NEAR_MARGIN = '25% 0px';
 
 export class SectionScene {
   // Near until the observer first reports, so the first render shows the real scene everywhere.
