@@ -241,13 +241,25 @@ const WARMUP_CHUNK = 4096;
 export function timeCases(cases, n, { reps, warmup }) {
   /** @type {Map<string, { hits: number, samples: number[] }>} */
   const res = new Map();
+  const order = scattered(Math.ceil(n / WARMUP_CHUNK));
   for (const c of cases) {
     // Warm up in short chunks first, so that every line of the pass (the code after its loop
     // too) has run before V8 optimises it; an on-stack-replaced loop compiled without that
-    // feedback deoptimises at every exit and times the interpreter.
+    // feedback deoptimises at every exit and times the interpreter. The chunks go in a scattered
+    // order: in image order the first rows all miss, V8 optimises without feedback for the hit
+    // branch, deoptimises when rows that hit arrive, and the function may then stay unoptimised
+    // with only its loop on-stack-replaced (slower: loop invariants arrive boxed) for the run.
+    // Before any long pass, a few very short ones: V8 allocates a function's feedback vector
+    // lazily, and a first call long enough to optimise the function from inside its loop leaves
+    // the code before the loop without feedback; the next call then deoptimises there, and V8
+    // 11.3 keeps running that function unoptimised, only its loop on-stack-replaced.
+    // They start at pseudo-random rays (a fixed sequence), so that they include hits and misses.
+    for (let j = 1; j <= 32; j++) {
+      const at = ((j * 40503 * 65537) % (n - 8)) | 0; // a small integer, as callers pass
+      c.pass(at, at + 8);
+    }
     for (let sweep = 0; sweep < 2; sweep++) {
-      for (let start = 0; start < n; start += WARMUP_CHUNK)
-        c.pass(start, Math.min(n, start + WARMUP_CHUNK));
+      for (const k of order) c.pass(k * WARMUP_CHUNK, Math.min(n, (k + 1) * WARMUP_CHUNK));
     }
     let hits = 0;
     for (let w = 0; w < warmup; w++) hits = c.pass(0, n);
@@ -265,6 +277,24 @@ export function timeCases(cases, n, { reps, warmup }) {
     const { hits, samples } = /** @type {{ hits: number, samples: number[] }} */ (res.get(c.name));
     return { name: c.name, group: c.group, hits, nsPerRay: median(samples), samples };
   });
+}
+
+/**
+ * 0…count−1 in bit-reversed order (0, count/2, count/4, 3count/4, …): each prefix spreads over
+ * the whole range.
+ * @param {number} count
+ */
+export function scattered(count) {
+  let bits = 0;
+  while (1 << bits < count) bits++;
+  /** @type {number[]} */
+  const out = [];
+  for (let i = 0; i < 1 << bits; i++) {
+    let r = 0;
+    for (let b = 0; b < bits; b++) if (i & (1 << b)) r |= 1 << (bits - 1 - b);
+    if (r < count) out.push(r);
+  }
+  return out;
 }
 
 /** @param {number[]} xs */

@@ -209,8 +209,11 @@ function lost(x: number, scaled: number): boolean {
 function pow2Inverse(m: number): number {
   return Math.fround(2 ** Math.max(-POW2_LIMIT, Math.min(POW2_LIMIT, -Math.floor(Math.log2(m)))));
 }
-/** t = numer / denom classified against the range; sN is the scaling applied to n (and W, D). */
-function planeT(
+/**
+ * t = numer / denom classified against the range; sN is the scaling applied to n (and W, D).
+ * A constant, not a function declaration: optimised code need not re-check the call target.
+ */
+const planeT = function planeT(
   wx: number,
   wy: number,
   wz: number,
@@ -247,7 +250,7 @@ function planeT(
     }
   }
   return { code, t, denom, numer, sN };
-}
+};
 function invalid(): PlaneAnswer {
   return { code: INVALID, t: NaN, denom: NaN, numer: NaN, sN: 1 };
 }

@@ -66,9 +66,10 @@ export function sphereKernel(
 /**
  * The stable roots of a·t² + 2b'·t + c = 0, the one in range and its normal, as the kernel's
  * answer. A function of its own so that it and sphereKernel each stay under V8's inlining
- * limit (460 bytes of bytecode): a caller's loop then inlines the whole fast path.
+ * limit (460 bytes of bytecode): a caller's loop then inlines the whole fast path. A constant,
+ * not a function declaration: optimised code then need not re-check the call target per ray.
  */
-function sphereRoots(
+const sphereRoots = function sphereRoots(
   fx: number, // f = L − (b'/a)·D
   fy: number,
   fz: number,
@@ -121,7 +122,7 @@ function sphereRoots(
     }
   }
   return { code, t, vx, vy, vz, len, a, halfB, c, disc, t0, t1, sD: 1, sL: 1 };
-}
+};
 
 /** The kernel's answer written into `out`, for callers that keep one solution object. */
 export function solveSphere(
