@@ -230,12 +230,6 @@
   .later {
     min-height: 40rem;
   }
-  /* The browser lays out and paints a section only near the viewport: an edit that re-typesets
-     off-screen formulas then costs no layout of them (the size is remembered once shown). */
-  main > :global(section) {
-    content-visibility: auto;
-    contain-intrinsic-size: auto 1600px;
-  }
   .foot {
     border-top: 1px solid var(--border);
     padding: 1rem;
