@@ -174,13 +174,16 @@ async function main() {
     );
     const first = await page.evaluate((sel) => {
       const p = document.querySelector(sel).rayhitProbe;
-      return { ms: p.firstImageMs(), submit: p.firstSubmitMs(), size: p.size(), path: p.path() };
+      // A build from before the fence timing has no firstSubmitMs (its firstImageMs is the submit).
+      const submit = typeof p.firstSubmitMs === 'function' ? p.firstSubmitMs() : null;
+      return { ms: p.firstImageMs(), submit, size: p.size(), path: p.path() };
     }, PREVIEW);
     rows.push([
       'time to first image (scrolled into view → first frame finished, GPU fence)',
       `${first.size.width}×${first.size.height}`,
       `${(first.ms - scrolledAt).toFixed(0)} ms (draw submitted after ` +
-        `${(first.submit - scrolledAt).toFixed(0)} ms; page loaded at ${loaded.toFixed(0)} ms, ` +
+        `${first.submit === null ? 'n/a' : (first.submit - scrolledAt).toFixed(0)} ms; ` +
+        `page loaded at ${loaded.toFixed(0)} ms, ` +
         `scrolled at ${scrolledAt.toFixed(0)} ms from navigation)`,
       first.path,
     ]);

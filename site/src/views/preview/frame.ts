@@ -3,6 +3,7 @@
 // Built once per change; the GPU path turns it into uniforms, the CPU path posts it to workers.
 import { mat4Compose, mat4Invert } from 'rayhit';
 import type { PixelBasis, V } from './camera';
+import { sphereRegion, type PixelRect } from './region';
 
 export interface PreviewSceneInput {
   readonly plane: { readonly point: V; readonly normal: V };
@@ -50,6 +51,12 @@ export interface Frame {
    * runs every branch, a test that is not written is the only one that costs nothing.
    */
   readonly shadowPlane: boolean;
+  /**
+   * The pixels where the sphere can be seen or cast its shadow (region.ts); the shader leaves
+   * the sphere out of every other pixel. The whole image for the textbook formula, whose far
+   * hits are not bounded by the sphere.
+   */
+  readonly sphereRegion: PixelRect;
   /** |E| and ‖Δx‖ (a pixel's size at depth 1), constant over the image. */
   readonly eyeLength: number;
   readonly pixelSize: number;
@@ -147,6 +154,10 @@ export function frameFor(
         plane !== null &&
         options.shadows &&
         planeCanShadow(plane, bound, LIGHT, options.naiveShadow, options.variant === 'textbook'),
+      sphereRegion:
+        options.variant === 'textbook'
+          ? { x0: 0, y0: 0, x1: b.width, y1: b.height }
+          : sphereRegion({ basis, bound, plane, light: LIGHT, shadows: options.shadows }),
       eyeLength: Math.hypot(b.eye.x, b.eye.y, b.eye.z),
       pixelSize: Math.hypot(b.dx.x, b.dx.y, b.dx.z),
     },

@@ -2,6 +2,7 @@
 // the canvas; the data program (same tracer, integer output) fills an RGBA32UI target that is
 // read back for the precision counts and the tests.
 import type { Frame } from './frame';
+import { complementOf, type PixelRect } from './region';
 import { fragmentSource, programKeyString, vertexSource, type ProgramKey } from './shader';
 
 /** Per pixel, GL row order (row 0 at the bottom): t (0 on a miss), primitive id, shadow flag. */
@@ -35,10 +36,15 @@ const UNIFORMS = [
   'uPlaneScale',
   'uEyeLength',
   'uPixelSize',
+  'uRects',
 ] as const;
 
-function keyOf(f: Frame, kind: 'colour' | 'data'): ProgramKey {
+/** Rectangles per draw (uRects in shader.ts): the sphere's region, or the up to 4 around it. */
+const MAX_RECTS = 4;
+
+function keyOf(f: Frame, kind: 'colour' | 'data', sphere = true): ProgramKey {
   return {
+    sphere,
     kind,
     shape: f.shape,
     variant: f.variant,
@@ -117,24 +123,32 @@ export class GpuRenderer {
     this.gl = gl;
     this.#vao = gl.createVertexArray();
     gl.bindVertexArray(this.#vao);
-    const p = this.#program(
-      first
-        ? keyOf(first, 'colour')
-        : {
-            kind: 'colour',
-            shape: 0,
-            variant: 0,
-            plane: true,
-            shadows: true,
-            naiveShadow: false,
-            shadowPlane: false,
-          },
-    );
+    const k: ProgramKey = first
+      ? keyOf(first, 'colour')
+      : {
+          kind: 'colour',
+          shape: 0,
+          variant: 0,
+          plane: true,
+          shadows: true,
+          naiveShadow: false,
+          shadowPlane: false,
+          sphere: true,
+        };
+    // And the program for the pixels around the sphere, unless the region is always the whole
+    // image (the textbook formula's); the first frame's size is not known yet.
+    const programs = [this.#program(k)];
+    if (k.variant === 0) programs.push(this.#program({ ...k, sphere: false }));
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.viewport(0, 0, 1, 1);
-    gl.useProgram(p.program);
-    this.#used = p;
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    const clip = new Float32Array(4 * MAX_RECTS);
+    clip.set([-1, -1, 1, 1]);
+    for (const p of programs) {
+      gl.useProgram(p.program);
+      gl.uniform4fv(p.uniforms.get('uRects') ?? null, clip);
+      gl.drawArrays(gl.TRIANGLES, 0, 6);
+    }
+    this.#used = programs[programs.length - 1] ?? null;
     gl.flush();
   }
 
@@ -149,12 +163,23 @@ export class GpuRenderer {
     return p;
   }
 
-  #setUniforms(p: Program, f: Frame): void {
+  #setUniforms(p: Program, f: Frame, rects: readonly PixelRect[]): void {
     // A frame is immutable and rebuilt on every change, so the same object means the same
-    // values: a redraw (resize of the buffer, a data readback) uploads nothing.
+    // values (and the same rectangles for this program): a redraw uploads nothing.
     if (p.frame === f) return;
     p.frame = f;
     const gl = this.gl;
+    // Pixel edges to clip space; both programs get the same numbers for a shared edge, so
+    // every pixel centre is covered exactly once.
+    const { width: w, height: h } = f.basis;
+    const clip = new Float32Array(4 * MAX_RECTS);
+    rects.forEach((r, i) =>
+      clip.set(
+        [(2 * r.x0) / w - 1, (2 * r.y0) / h - 1, (2 * r.x1) / w - 1, (2 * r.y1) / h - 1],
+        4 * i,
+      ),
+    );
+    gl.uniform4fv(p.uniforms.get('uRects') ?? null, clip);
     const u = (name: (typeof UNIFORMS)[number]): WebGLUniformLocation | null =>
       p.uniforms.get(name) ?? null;
     const b = f.basis;
@@ -175,18 +200,28 @@ export class GpuRenderer {
     gl.uniform1f(u('uPixelSize'), f.pixelSize);
   }
 
-  #draw(p: Program, f: Frame): void {
+  /** Draws every pixel of the frame once: its sphere region with the full program, the rest
+   * with the sphere-free one (compiled only when some pixels are outside the region). */
+  #draw(kind: 'colour' | 'data', f: Frame): void {
     const gl = this.gl;
     if (this.#viewport !== f.basis) {
       gl.viewport(0, 0, f.basis.width, f.basis.height);
       this.#viewport = f.basis;
     }
+    const r = f.sphereRegion;
+    if (r.x0 < r.x1 && r.y0 < r.y1) this.#drawRects(this.#program(keyOf(f, kind)), f, [r]);
+    const rest = complementOf(r, f.basis.width, f.basis.height);
+    if (rest.length) this.#drawRects(this.#program(keyOf(f, kind, false)), f, rest);
+  }
+
+  #drawRects(p: Program, f: Frame, rects: readonly PixelRect[]): void {
+    const gl = this.gl;
     if (this.#used !== p) {
       gl.useProgram(p.program);
       this.#used = p;
     }
-    this.#setUniforms(p, f);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    this.#setUniforms(p, f, rects);
+    gl.drawArrays(gl.TRIANGLES, 0, 6 * rects.length);
   }
 
   /**
@@ -215,7 +250,7 @@ export class GpuRenderer {
   /** Draws the shaded image into the canvas's drawing buffer (sized by the caller). */
   render(f: Frame): void {
     this.gl.bindFramebuffer(this.gl.FRAMEBUFFER, null);
-    this.#draw(this.#program(keyOf(f, 'colour')), f);
+    this.#draw('colour', f);
   }
 
   /** Renders the shaded image and reads it back at once (RGBA8, GL row order). */
@@ -241,7 +276,7 @@ export class GpuRenderer {
       if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) {
         throw new Error('WebGL2: the RGBA32UI data target is incomplete');
       }
-      this.#draw(this.#program(keyOf(f, 'data')), f);
+      this.#draw('data', f);
       const raw = new Uint32Array(width * height * 4);
       gl.readPixels(0, 0, width, height, gl.RGBA_INTEGER, gl.UNSIGNED_INT, raw);
       const n = width * height;

@@ -18,16 +18,21 @@ uniform vec3 uLight; // unit, towards the light
 `;
 
 const VERTEX_MAIN = `
+// The rectangles this draw covers, in clip space (x0, y0, x1, y1): two triangles each, so one
+// program can cover the sphere's region and another the rest (region.ts), each pixel once.
+uniform vec4 uRects[4];
 flat out vec4 vSphereL; // rayhitSphereFrom(uEye, …): l, r
 flat out vec4 vSphereC; // rr, c, unscale
 flat out vec4 vPlaneN; // rayhitPlaneFrom(uEye, …): n, numer
 flat out vec4 vPlaneUnit; // normal, unscale
 flat out vec4 vLight; // rayhitDir(uLight): d, s
 flat out uint vValid; // bit 0 sphere, 1 plane, 2 light
-// One triangle that covers the viewport; no vertex buffers.
 void main() {
-  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+  vec4 r = uRects[gl_VertexID / 6];
+  // Corners 0 1 2 and 2 1 3 of a rectangle (bit 0: x1, bit 1: y1); no vertex buffers.
+  int c = gl_VertexID % 6;
+  int k = c == 3 ? 2 : c == 4 ? 1 : c == 5 ? 3 : c;
+  gl_Position = vec4((k & 1) != 0 ? r.z : r.x, (k & 2) != 0 ? r.w : r.y, 0.0, 1.0);
   RayhitSphereFrom s = rayhitSphereFrom(uEye, uCenter, uRadius);
   RayhitPlaneFrom q = rayhitPlaneFrom(uEye, uPlanePoint, uPlaneNormal);
   RayhitDir l = rayhitDir(uLight);
@@ -50,8 +55,8 @@ uniform float uPlaneScale; // |P₀|
 uniform float uEyeLength; // |E|
 uniform float uPixelSize; // ‖Δx‖
 // The options are compile-time constants (SHAPE, VARIANT, PLANE_ON, SHADOWS, NAIVE_SHADOW,
-// SHADOW_PLANE), one program per combination: SwiftShader runs both sides of every branch,
-// so a dead path would cost as much as a live one.
+// SHADOW_PLANE, SPHERE_ON), one program per combination: SwiftShader runs both sides of every
+// branch, so a dead path would cost as much as a live one.
 
 flat in vec4 vSphereL;
 flat in vec4 vSphereC;
@@ -81,7 +86,9 @@ float rayhitInfinity() {
 
 // A primary ray (from the eye): the eye's halves of the queries come from the vertex shader.
 RayHit primarySphere(vec3 o, vec3 d, RayhitDir dir, float tMin, float tMax) {
-#if SHAPE == 1
+#if SPHERE_ON == 0
+  return rayhitMiss(RAYHIT_NO_REAL_ROOTS); // outside the sphere's region (region.ts)
+#elif SHAPE == 1
   return rayhitIntersectTransformedSphere(o, d, uWorldToObject, tMin, tMax);
 #elif VARIANT == 1
   return rayhitIntersectSphereTextbook(o, d, uCenter, uRadius, tMin, tMax);
@@ -121,7 +128,9 @@ Nearest traceScene(vec3 o, vec3 d, float tMin, float tMax) {
 // shadow ray needs to know. The light's half comes from the vertex shader. The plane is left
 // out where frame.ts planeCanShadow proved that no shadow ray can find it.
 bool occluded(vec3 o, float tMin, float tMax) {
-#if SHAPE == 1
+#if SPHERE_ON == 0
+  bool bySphere = false;
+#elif SHAPE == 1
   bool bySphere = rayhitIntersectTransformedSphere(o, uLight, uWorldToObject, tMin, tMax).hit;
 #elif VARIANT == 1
   bool bySphere = rayhitIntersectSphereTextbook(o, uLight, uCenter, uRadius, tMin, tMax).hit;
@@ -223,10 +232,12 @@ export interface ProgramKey {
   readonly shadows: boolean;
   readonly naiveShadow: boolean;
   readonly shadowPlane: boolean;
+  /** False: the program for the pixels outside the sphere's region, with no sphere in it. */
+  readonly sphere: boolean;
 }
 
 export function programKeyString(k: ProgramKey): string {
-  return `${k.kind}:${k.shape}${k.variant}${+k.plane}${+k.shadows}${+k.naiveShadow}${+k.shadowPlane}`;
+  return `${k.kind}:${k.shape}${k.variant}${+k.plane}${+k.shadows}${+k.naiveShadow}${+k.shadowPlane}${+k.sphere}`;
 }
 
 function defines(k: ProgramKey): string {
@@ -237,6 +248,7 @@ function defines(k: ProgramKey): string {
     `#define SHADOWS ${+k.shadows}`,
     `#define NAIVE_SHADOW ${+k.naiveShadow}`,
     `#define SHADOW_PLANE ${+k.shadowPlane}`,
+    `#define SPHERE_ON ${+k.sphere}`,
   ].join('\n');
 }
 
