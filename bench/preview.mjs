@@ -5,7 +5,7 @@
 //    several batches, and the browser's CPU time per frame (all its processes, from /proc),
 //    which other work on a shared machine changes far less than the wall clock;
 //  - time to first image: from navigation start to the preview's first finished frame (a GPU
-//    fence), and when its draw was submitted;
+//    fence), scrolling to it at the load event, and how much of it is the preview's own draw;
 //  - that the preview renders on demand: no frame drawn while nothing changes;
 //  - the CPU fallback's full-frame time at 640×360 with 1 and 2 Web Workers (coarse pass
 //    included), the median of several runs.
@@ -145,21 +145,8 @@ async function main() {
     const page = await context.newPage();
     await page.goto(server.url, { waitUntil: 'load' });
     // The page lays out (and may load) a section only near the viewport, and the preview draws
-    // only when it has a size: scroll to it as a reader would once the page has settled (two
-    // idle periods in a row with 40 ms to spare), then time its first image.
-    const loaded = await page.evaluate(() => performance.now());
-    await page.evaluate(
-      () =>
-        new Promise((resolve) => {
-          let quiet = 0;
-          const check = (deadline) => {
-            quiet = deadline.timeRemaining() >= 40 ? quiet + 1 : 0;
-            if (quiet >= 2) resolve();
-            else requestIdleCallback(check, { timeout: 1000 });
-          };
-          requestIdleCallback(check, { timeout: 1000 });
-        }),
-    );
+    // only when it has a size: scroll to it as soon as the page has loaded, as a reader
+    // following a link to it would, and time its first finished image from navigation.
     const scrolledAt = await page.evaluate(() => {
       document.querySelector('#pixels').scrollIntoView({ block: 'start' });
       return performance.now();
@@ -176,15 +163,19 @@ async function main() {
       const p = document.querySelector(sel).rayhitProbe;
       // A build from before the fence timing has no firstSubmitMs (its firstImageMs is the submit).
       const submit = typeof p.firstSubmitMs === 'function' ? p.firstSubmitMs() : null;
-      return { ms: p.firstImageMs(), submit, size: p.size(), path: p.path() };
+      const compile = typeof p.compileMs === 'function' ? p.compileMs() : null;
+      return { ms: p.firstImageMs(), submit, compile, size: p.size(), path: p.path() };
     }, PREVIEW);
+    const own =
+      first.submit === null
+        ? 'draw not timed apart by this build'
+        : `its draw submitted at ${first.submit.toFixed(0)} ms, finished ` +
+          `${(first.ms - first.submit).toFixed(0)} ms later; ` +
+          `${first.compile.toFixed(0)} ms waiting for its shaders to compile`;
     rows.push([
-      'time to first image (scrolled into view → first frame finished, GPU fence)',
+      'time to first image (navigation → first frame finished, GPU fence)',
       `${first.size.width}×${first.size.height}`,
-      `${(first.ms - scrolledAt).toFixed(0)} ms (draw submitted after ` +
-        `${first.submit === null ? 'n/a' : (first.submit - scrolledAt).toFixed(0)} ms; ` +
-        `page loaded at ${loaded.toFixed(0)} ms, ` +
-        `scrolled at ${scrolledAt.toFixed(0)} ms from navigation)`,
+      `${first.ms.toFixed(0)} ms (load event, then scrolled to it, at ${scrolledAt.toFixed(0)} ms; ${own})`,
       first.path,
     ]);
 

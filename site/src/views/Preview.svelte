@@ -248,7 +248,7 @@
     const gl = createContext(glCanvas);
     if (!gl) return false;
     try {
-      gpu = new GpuRenderer(gl, frame);
+      gpu = new GpuRenderer(gl);
     } catch (err) {
       gpu = null;
       useCpu(err instanceof Error ? err.message : 'the shader did not compile');
@@ -278,7 +278,7 @@
       return;
     }
     try {
-      gpu = new GpuRenderer(gl, frame);
+      gpu = new GpuRenderer(gl);
       path = 'gpu';
       cpuPass = null;
       schedule();
@@ -344,6 +344,7 @@
     cpuPasses: () => [...cpuPasses],
     firstImageMs: () => firstImageMs,
     firstSubmitMs: () => firstSubmitMs,
+    compileMs: () => gpu?.compileMs ?? 0,
     readData,
     readColour: () => (path === 'gpu' && gpu ? gpu.readColour(frame) : null),
     pixelRay: (col, row) => rayThroughPixel(basis, col, row),

@@ -54,7 +54,7 @@ export interface Frame {
   /**
    * The pixels where the sphere can be seen or cast its shadow (region.ts); the shader leaves
    * the sphere out of every other pixel. The whole image for the textbook formula, whose far
-   * hits are not bounded by the sphere.
+   * hits are not bounded by the sphere, and where the region is most of the image anyway.
    */
   readonly sphereRegion: PixelRect;
   /** |E| and ‖Δx‖ (a pixel's size at depth 1), constant over the image. */
@@ -102,6 +102,17 @@ export function planeCanShadow(
   const margin = bound.radius + 1e-4 * size;
   const lightSide = nDotL > 0 ? side > margin : side < -margin;
   return !(lightSide && Number.isFinite(side));
+}
+
+/**
+ * The region, or the whole image when it covers more than half of it anyway: a second program
+ * (compiled, and built into a pipeline, the first time it is used) then saves too little.
+ */
+function regionWorthSplitting(r: PixelRect | null, width: number, height: number): PixelRect {
+  const whole = { x0: 0, y0: 0, x1: width, y1: height };
+  if (r === null) return whole;
+  const area = Math.max(0, r.x1 - r.x0) * Math.max(0, r.y1 - r.y0);
+  return area > 0.5 * width * height ? whole : r;
 }
 
 /**
@@ -154,10 +165,13 @@ export function frameFor(
         plane !== null &&
         options.shadows &&
         planeCanShadow(plane, bound, LIGHT, options.naiveShadow, options.variant === 'textbook'),
-      sphereRegion:
+      sphereRegion: regionWorthSplitting(
         options.variant === 'textbook'
-          ? { x0: 0, y0: 0, x1: b.width, y1: b.height }
+          ? null
           : sphereRegion({ basis, bound, plane, light: LIGHT, shadows: options.shadows }),
+        b.width,
+        b.height,
+      ),
       eyeLength: Math.hypot(b.eye.x, b.eye.y, b.eye.z),
       pixelSize: Math.hypot(b.dx.x, b.dx.y, b.dx.z),
     },

@@ -135,10 +135,12 @@ export class GpuRenderer {
           shadowPlane: false,
           sphere: true,
         };
-    // And the program for the pixels around the sphere, unless the region is always the whole
-    // image (the textbook formula's); the first frame's size is not known yet.
+    // And the program for the pixels around the sphere, unless the first frame does not use it.
     const programs = [this.#program(k)];
-    if (k.variant === 0) programs.push(this.#program({ ...k, sphere: false }));
+    const r = first?.sphereRegion;
+    const whole = first && r && r.x0 <= 0 && r.y0 <= 0 && r.x1 >= first.basis.width;
+    if (!(whole && r.y1 >= first.basis.height))
+      programs.push(this.#program({ ...k, sphere: false }));
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.viewport(0, 0, 1, 1);
     const clip = new Float32Array(4 * MAX_RECTS);
@@ -152,12 +154,17 @@ export class GpuRenderer {
     gl.flush();
   }
 
+  /** Milliseconds the page waited for programs to compile and link, in total. */
+  compileMs = 0;
+
   /** The program for a set of options, compiled on first use and kept. */
   #program(k: ProgramKey): Program {
     const key = programKeyString(k);
     let p = this.#programs.get(key);
     if (!p) {
+      const t0 = performance.now();
       p = link(this.gl, k);
+      this.compileMs += performance.now() - t0;
       this.#programs.set(key, p);
     }
     return p;

@@ -337,9 +337,11 @@ describe('the sphere is left out only of pixels where it is neither seen nor cas
     const tb = frameFor(DEFAULT_SCENE, basis, { ...DEFAULT_OPTIONS, variant: 'textbook' });
     expect(tb.frame.sphereRegion).toEqual(whole);
     const opts = { ...DEFAULT_OPTIONS, shape: 'ellipsoid' as const };
-    const { frame } = frameFor(DEFAULT_SCENE, basis, opts);
+    // From farther away, so that the region is less than half the image and is used.
+    const far = cameraForScene({ sphere: { center: DEFAULT_SCENE.sphere.center, radius: 5 } });
+    const { frame } = frameFor(DEFAULT_SCENE, pixelBasis(far, 48, 30), opts);
     const r = frame.sphereRegion;
-    expect((r.x1 - r.x0) * (r.y1 - r.y0)).toBeLessThan(48 * 30);
+    expect((r.x1 - r.x0) * (r.y1 - r.y0)).toBeLessThanOrEqual(0.5 * 48 * 30);
     const band = renderBand(frame, 0, 30, 1);
     let seen = 0;
     for (let row = 0; row < 30; row++) {

@@ -20,6 +20,8 @@ export interface PreviewProbe {
   firstImageMs(): number | null;
   /** performance.now() when the first image's draw was submitted, or null. */
   firstSubmitMs(): number | null;
+  /** GPU path: milliseconds the page spent waiting for shader programs to compile (or 0). */
+  compileMs(): number;
   readData(): Promise<DataImage & { path: string }>;
   /** GPU path only: renders and reads back the shaded image (RGBA8, GL row order). */
   readColour(): Uint8Array | null;
