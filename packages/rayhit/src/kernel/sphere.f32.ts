@@ -98,13 +98,13 @@ const sphereRoots = function sphereRoots(
   // Reason codes as literals (REASON_CODE): each module constant costs bytecode, and the fast
   // path must stay inside V8's inlining budget.
   let code = 3; // no-real-roots
-  let t = NaN;
-  let t0 = NaN;
-  let t1 = NaN;
-  let vx = NaN;
-  let vy = NaN;
-  let vz = NaN;
-  let len = NaN;
+  let t = NaN; // every number below is NaN until set (copied from t: less bytecode)
+  let t0 = t;
+  let t1 = t;
+  let vx = t;
+  let vy = t;
+  let vz = t;
+  let len = t;
   if (disc >= 0) {
     const sqrtDisc = Math.fround(Math.sqrt(disc));
     const q = halfB >= 0 ? -Math.fround(halfB + sqrtDisc) : Math.fround(sqrtDisc - halfB);
@@ -132,7 +132,7 @@ const sphereRoots = function sphereRoots(
       // r² underflowed beside |L|² (a sphere ~1e300 times smaller than its distance): no
       // normal, and len stays NaN
       code = 6; // invalid-input
-      if (norm > 0 && Math.fround(norm - norm) === 0) {
+      if (norm > 0 && norm < Infinity) {
         t = near ? t0 : t1;
         len = norm;
         code = 0; // hit
@@ -158,11 +158,12 @@ export function solveSphereF32(
   out: SphereSolution,
 ): void {
   const s = sphereKernelF32(ox, oy, oz, dx, dy, dz, cx, cy, cz, r, tMin, tMax);
+  const len = s.len;
   out.code = s.code;
   out.t = s.t;
-  out.nx = Math.fround(s.vx / s.len);
-  out.ny = Math.fround(s.vy / s.len);
-  out.nz = Math.fround(s.vz / s.len);
+  out.nx = Math.fround(s.vx / len);
+  out.ny = Math.fround(s.vy / len);
+  out.nz = Math.fround(s.vz / len);
   out.a = s.a;
   out.halfB = s.halfB;
   out.c = s.c;

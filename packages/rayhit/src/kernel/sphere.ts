@@ -86,13 +86,13 @@ const sphereRoots = function sphereRoots(
   // Reason codes as literals (REASON_CODE): each module constant costs bytecode, and the fast
   // path must stay inside V8's inlining budget.
   let code = 3; // no-real-roots
-  let t = NaN;
-  let t0 = NaN;
-  let t1 = NaN;
-  let vx = NaN;
-  let vy = NaN;
-  let vz = NaN;
-  let len = NaN;
+  let t = NaN; // every number below is NaN until set (copied from t: less bytecode)
+  let t0 = t;
+  let t1 = t;
+  let vx = t;
+  let vy = t;
+  let vz = t;
+  let len = t;
   if (disc >= 0) {
     const sqrtDisc = Math.sqrt(disc);
     const q = halfB >= 0 ? -(halfB + sqrtDisc) : sqrtDisc - halfB;
@@ -114,7 +114,7 @@ const sphereRoots = function sphereRoots(
       // r² underflowed beside |L|² (a sphere ~1e300 times smaller than its distance): no
       // normal, and len stays NaN
       code = 6; // invalid-input
-      if (norm > 0 && norm - norm === 0) {
+      if (norm > 0 && norm < Infinity) {
         t = near ? t0 : t1;
         len = norm;
         code = 0; // hit
@@ -141,11 +141,12 @@ export function solveSphere(
   out: SphereSolution,
 ): void {
   const s = sphereKernel(ox, oy, oz, dx, dy, dz, cx, cy, cz, r, tMin, tMax);
+  const len = s.len;
   out.code = s.code;
   out.t = s.t;
-  out.nx = s.vx / s.len;
-  out.ny = s.vy / s.len;
-  out.nz = s.vz / s.len;
+  out.nx = s.vx / len;
+  out.ny = s.vy / len;
+  out.nz = s.vz / len;
   out.a = s.a;
   out.halfB = s.halfB;
   out.c = s.c;
