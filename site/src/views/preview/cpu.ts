@@ -93,7 +93,8 @@ function toObject(m: readonly number[], from: RayBatch, to: ReturnType<typeof ba
 
 /**
  * Whether the shadow ray from p towards the light hits anything in [tMin, +∞): the sphere (or
- * the ellipsoid, in object space) and the plane, through the library's kernels.
+ * the ellipsoid, in object space) and the plane, through the library's kernels. `sphere` false
+ * leaves the sphere out: p is outside the sphere's region (region.ts), where its shadow is not.
  */
 function occluded(
   f: Frame,
@@ -101,8 +102,27 @@ function occluded(
   py: number,
   pz: number,
   tMin: number,
+  sphere: boolean,
   sSol: ReturnType<typeof newSphereSolution>,
   pSol: ReturnType<typeof newPlaneSolution>,
+): boolean {
+  const L = f.light;
+  if (sphere && sphereOccludes(f, px, py, pz, tMin, sSol)) return true;
+  // Where frame.ts proved that no shadow ray can find the plane, the shader skips it too.
+  if (!f.plane || !f.shadowPlane) return false;
+  const { point: q, normal: n } = f.plane;
+  solvePlane(px, py, pz, L.x, L.y, L.z, q.x, q.y, q.z, n.x, n.y, n.z, tMin, Infinity, pSol);
+  return pSol.code === HIT;
+}
+
+/** Whether the shadow ray from p hits the sphere (or the ellipsoid, in object space). */
+function sphereOccludes(
+  f: Frame,
+  px: number,
+  py: number,
+  pz: number,
+  tMin: number,
+  sSol: ReturnType<typeof newSphereSolution>,
 ): boolean {
   const L = f.light;
   if (f.shape === 1) {
@@ -127,12 +147,7 @@ function occluded(
     const c = f.center;
     solveSphere(px, py, pz, L.x, L.y, L.z, c.x, c.y, c.z, f.radius, tMin, Infinity, sSol);
   }
-  if (sSol.code === HIT) return true;
-  // Where frame.ts proved that no shadow ray can find the plane, the shader skips it too.
-  if (!f.plane || !f.shadowPlane) return false;
-  const { point: q, normal: n } = f.plane;
-  solvePlane(px, py, pz, L.x, L.y, L.z, q.x, q.y, q.z, n.x, n.y, n.z, tMin, Infinity, pSol);
-  return pSol.code === HIT;
+  return sSol.code === HIT;
 }
 
 /**
@@ -303,7 +318,11 @@ export function renderBand(
             Math.sqrt(px * px + py * py + pz * pz) +
             (prim === PRIM_SPHERE ? f.sphereScale : f.planeScale);
           const tMin = f.naiveShadow ? 0 : spawnTMin(s, nDotL);
-          shadowed = occluded(f, px, py, pz, tMin, sSol, pSol);
+          const col = i * step;
+          const row = y0 + j * step;
+          const r = f.sphereRegion;
+          const inRegion = col >= r.x0 && col < r.x1 && row >= r.y0 && row < r.y1;
+          shadowed = occluded(f, px, py, pz, tMin, inRegion, sSol, pSol);
         }
         const cosView =
           Math.abs(nx * dx + ny * dy + nz * dz) / Math.sqrt(dx * dx + dy * dy + dz * dz);

@@ -331,6 +331,19 @@ describe('the sphere is left out only of pixels where it is neither seen nor cas
     expect(outside).toBeGreaterThan(1000);
   });
 
+  it('the CPU image is the same with the region as without it (whole image)', () => {
+    const basis = pixelBasis(DEFAULT_CAMERA, 96, 60);
+    const { frame } = frameFor(DEFAULT_SCENE, basis, DEFAULT_OPTIONS);
+    const r = frame.sphereRegion;
+    expect((r.x1 - r.x0) * (r.y1 - r.y0)).toBeLessThan(0.5 * 96 * 60);
+    const whole = { ...frame, sphereRegion: { x0: 0, y0: 0, x1: 96, y1: 60 } };
+    const a = renderBand(frame, 0, 60, 1);
+    const b = renderBand(whole, 0, 60, 1);
+    expect(a.shadowed.reduce((n, x) => n + x, 0)).toBeGreaterThan(0);
+    expect(Array.from(a.shadowed)).toEqual(Array.from(b.shadowed));
+    expect(Array.from(a.rgba)).toEqual(Array.from(b.rgba));
+  });
+
   it('covers the ellipsoid by its bounding sphere, and is the whole image for the textbook formula', () => {
     const basis = pixelBasis(DEFAULT_CAMERA, 48, 30);
     const whole = { x0: 0, y0: 0, x1: 48, y1: 30 };
