@@ -135,3 +135,15 @@ describe('batch kernels: a primitive or range that is not all numbers', () => {
     expect([...p.t]).toEqual([5, 5]);
   });
 });
+
+describe('regressions', () => {
+  it('the sphere normal is unit when P − C is so small that its squares underflow (seed 403461917)', () => {
+    // r / |C| ≈ 1e-162: in the kernel's scaled units v = P − C is about 1e-162 and v·v subnormal
+    const ray = { origin: v([0, 0, 0]), direction: v([0, 0, -1.5777301959813793e-30]) };
+    const sphere = { center: v([0, 0, -1.727257337015778e278]), radius: 2.2289140619059922e116 };
+    const got = intersectRaySphere(ray, sphere);
+    expect(got.hit).toBe(true);
+    if (got.hit) expect(got.normal).toEqual({ x: 0, y: 0, z: 1 });
+    expect(sphereSteps(ray, sphere).result).toStrictEqual(got);
+  });
+});

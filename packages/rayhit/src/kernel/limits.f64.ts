@@ -15,3 +15,8 @@ export const PLANE_LO2 = 2 ** -1000;
 export const MIN_NORMAL = 2 ** -1022;
 /** Rescaling powers of two are clamped to 2^±POW2_LIMIT so that they are finite normals. */
 export const POW2_LIMIT = 1000;
+/**
+ * A sum of squares below this has lost digits to underflow (it is under MIN_NORMAL · 2^54): the
+ * length of such a vector is measured after an exact power-of-two rescaling.
+ */
+export const LEN2_MIN = 2 ** -968;

@@ -20,6 +20,7 @@ import type { SphereAnswer, SphereSolution } from './solution.js';
 const HI2 = limits.HI2;
 const LO2 = limits.LO2;
 const POW2_LIMIT = limits.POW2_LIMIT;
+const LEN2_MIN = limits.LEN2_MIN;
 const HIT = 0;
 const BEHIND = 4;
 const BEYOND = 5;
@@ -122,13 +123,11 @@ const sphereRoots = function sphereRoots(
       vx = Math.fround(fx + Math.fround(h * dx));
       vy = Math.fround(fy + Math.fround(h * dy));
       vz = Math.fround(fz + Math.fround(h * dz));
-      const norm = Math.fround(
-        Math.sqrt(
-          Math.fround(
-            Math.fround(Math.fround(vx * vx) + Math.fround(vy * vy)) + Math.fround(vz * vz),
-          ),
-        ),
+      const n2 = Math.fround(
+        Math.fround(Math.fround(vx * vx) + Math.fround(vy * vy)) + Math.fround(vz * vz),
       );
+      // v tiny beside the float range (r ~1e-160 of |L|): its squares lost digits, rescale
+      const norm = n2 >= LEN2_MIN ? Math.fround(Math.sqrt(n2)) : scaledLength(vx, vy, vz);
       // r² underflowed beside |L|² (a sphere ~1e300 times smaller than its distance): no
       // normal, and len stays NaN
       code = 6; // invalid-input
@@ -274,6 +273,22 @@ function sphereCareful(
     sD,
     sL,
   };
+}
+/** |v| for a v whose squares would underflow: measured at an exact power-of-two scale. */
+function scaledLength(vx: number, vy: number, vz: number): number {
+  const s = pow2Inverse(Math.max(Math.abs(vx), Math.abs(vy), Math.abs(vz)));
+  const ux = Math.fround(vx * s);
+  const uy = Math.fround(vy * s);
+  const uz = Math.fround(vz * s);
+  return Math.fround(
+    Math.fround(
+      Math.sqrt(
+        Math.fround(
+          Math.fround(Math.fround(ux * ux) + Math.fround(uy * uy)) + Math.fround(uz * uz),
+        ),
+      ),
+    ) / s,
+  );
 }
 /** A power of two s with m·s near 1 (clamped so that s is a finite normal number). */
 function pow2Inverse(m: number): number {

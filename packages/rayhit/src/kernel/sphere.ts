@@ -19,6 +19,7 @@ import type { SphereAnswer, SphereSolution } from './solution.js';
 const HI2 = limits.HI2;
 const LO2 = limits.LO2;
 const POW2_LIMIT = limits.POW2_LIMIT;
+const LEN2_MIN = limits.LEN2_MIN;
 
 const HIT = 0;
 const BEHIND = 4;
@@ -110,7 +111,9 @@ const sphereRoots = function sphereRoots(
       vx = fx + h * dx;
       vy = fy + h * dy;
       vz = fz + h * dz;
-      const norm = Math.sqrt(vx * vx + vy * vy + vz * vz);
+      const n2 = vx * vx + vy * vy + vz * vz;
+      // v tiny beside the float range (r ~1e-160 of |L|): its squares lost digits, rescale
+      const norm = n2 >= LEN2_MIN ? Math.sqrt(n2) : scaledLength(vx, vy, vz);
       // r² underflowed beside |L|² (a sphere ~1e300 times smaller than its distance): no
       // normal, and len stays NaN
       code = 6; // invalid-input
@@ -253,6 +256,15 @@ function sphereCareful(
     sD,
     sL,
   };
+}
+
+/** |v| for a v whose squares would underflow: measured at an exact power-of-two scale. */
+function scaledLength(vx: number, vy: number, vz: number): number {
+  const s = pow2Inverse(Math.max(Math.abs(vx), Math.abs(vy), Math.abs(vz)));
+  const ux = vx * s;
+  const uy = vy * s;
+  const uz = vz * s;
+  return Math.sqrt(ux * ux + uy * uy + uz * uz) / s;
 }
 
 /** A power of two s with m·s near 1 (clamped so that s is a finite normal number). */
