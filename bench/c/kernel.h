@@ -18,6 +18,7 @@
 #define K_PLANE_LO2 0x1p-1000
 #define K_MIN_NORMAL 0x1p-1022
 #define K_POW2_LIMIT 1000.0
+#define K_LEN2_MIN 0x1p-968
 
 enum { K_HIT = 0, K_PARALLEL = 1, K_IN_PLANE = 2, K_NO_REAL_ROOTS = 3, K_BEHIND = 4, K_BEYOND = 5, K_INVALID = 6 };
 
@@ -41,6 +42,14 @@ static double k_pow2_inverse(double m)
 }
 
 static double k_max3(double a, double b, double c) { return fmax(fmax(a, b), c); }
+
+/* |v| for a v whose squares would underflow (scaledLength) */
+static double k_scaled_length(double vx, double vy, double vz)
+{
+    double s = k_pow2_inverse(k_max3(fabs(vx), fabs(vy), fabs(vz)));
+    double ux = vx * s, uy = vy * s, uz = vz * s;
+    return sqrt(ux * ux + uy * uy + uz * uz) / s;
+}
 
 static void k_sphere_invalid(sphere_solution *out)
 {
@@ -95,7 +104,9 @@ static inline void k_solve_sphere(double ox, double oy, double oz, double dx, do
             /* P − C = f ∓ (√Δ'/a)·D; the unit normal is v / len */
             double h = (near ? -sqrtDisc : sqrtDisc) / a;
             double vx = fx + h * dx, vy = fy + h * dy, vz = fz + h * dz;
-            double norm = sqrt(vx * vx + vy * vy + vz * vz);
+            double n2 = vx * vx + vy * vy + vz * vz;
+            /* v's squares lost digits to underflow: measure v at a power-of-two scale */
+            double norm = n2 >= K_LEN2_MIN ? sqrt(n2) : k_scaled_length(vx, vy, vz);
             out->vx = vx;
             out->vy = vy;
             out->vz = vz;
