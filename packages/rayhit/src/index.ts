@@ -58,7 +58,11 @@ export {
   type RayBatch,
 } from './batch.js';
 
-// The kernels themselves, for callers who want the allocation-free form (ports, benchmarks).
+// The kernels themselves: sphereKernel / planeKernel return a fresh answer object that V8
+// replaces by registers once a caller's loop inlines them (the fastest form in a pixel loop);
+// solveSphere / solvePlane write the same answer into a solution object the caller owns.
+export { planeKernel, planeNormal } from './kernel/plane.js';
+export { sphereKernel } from './kernel/sphere.js';
 export { solvePlane } from './kernel/plane.js';
 export { solvePlaneF32 } from './kernel/plane.f32.js';
 export { solveSphere } from './kernel/sphere.js';
@@ -66,6 +70,8 @@ export { solveSphereF32 } from './kernel/sphere.f32.js';
 export {
   newPlaneSolution,
   newSphereSolution,
+  type PlaneAnswer,
   type PlaneSolution,
+  type SphereAnswer,
   type SphereSolution,
 } from './kernel/solution.js';

@@ -5,11 +5,9 @@
 import {
   intersectPlaneBatch,
   intersectSphereBatch,
-  newPlaneSolution,
-  newSphereSolution,
+  planeKernel,
   REASON_CODE,
-  solvePlane,
-  solveSphere,
+  sphereKernel,
   type BatchOutput,
   type RayBatch,
 } from 'rayhit';
@@ -103,51 +101,45 @@ function occluded(
   pz: number,
   tMin: number,
   sphere: boolean,
-  sSol: ReturnType<typeof newSphereSolution>,
-  pSol: ReturnType<typeof newPlaneSolution>,
 ): boolean {
   const L = f.light;
-  if (sphere && sphereOccludes(f, px, py, pz, tMin, sSol)) return true;
+  if (sphere && sphereOccludes(f, px, py, pz, tMin)) return true;
   // Where frame.ts proved that no shadow ray can find the plane, the shader skips it too.
   if (!f.plane || !f.shadowPlane) return false;
   const { point: q, normal: n } = f.plane;
-  solvePlane(px, py, pz, L.x, L.y, L.z, q.x, q.y, q.z, n.x, n.y, n.z, tMin, Infinity, pSol);
-  return pSol.code === HIT;
+  return (
+    planeKernel(px, py, pz, L.x, L.y, L.z, q.x, q.y, q.z, n.x, n.y, n.z, tMin, Infinity).code ===
+    HIT
+  );
 }
 
 /** Whether the shadow ray from p hits the sphere (or the ellipsoid, in object space). */
-function sphereOccludes(
-  f: Frame,
-  px: number,
-  py: number,
-  pz: number,
-  tMin: number,
-  sSol: ReturnType<typeof newSphereSolution>,
-): boolean {
+function sphereOccludes(f: Frame, px: number, py: number, pz: number, tMin: number): boolean {
   const L = f.light;
   if (f.shape === 1) {
     const m = f.worldToObject;
     const g = (k: number): number => m[k] as number;
-    solveSphere(
-      g(0) * px + g(4) * py + g(8) * pz + g(12),
-      g(1) * px + g(5) * py + g(9) * pz + g(13),
-      g(2) * px + g(6) * py + g(10) * pz + g(14),
-      g(0) * L.x + g(4) * L.y + g(8) * L.z,
-      g(1) * L.x + g(5) * L.y + g(9) * L.z,
-      g(2) * L.x + g(6) * L.y + g(10) * L.z,
-      0,
-      0,
-      0,
-      1,
-      tMin,
-      Infinity,
-      sSol,
+    return (
+      sphereKernel(
+        g(0) * px + g(4) * py + g(8) * pz + g(12),
+        g(1) * px + g(5) * py + g(9) * pz + g(13),
+        g(2) * px + g(6) * py + g(10) * pz + g(14),
+        g(0) * L.x + g(4) * L.y + g(8) * L.z,
+        g(1) * L.x + g(5) * L.y + g(9) * L.z,
+        g(2) * L.x + g(6) * L.y + g(10) * L.z,
+        0,
+        0,
+        0,
+        1,
+        tMin,
+        Infinity,
+      ).code === HIT
     );
-  } else {
-    const c = f.center;
-    solveSphere(px, py, pz, L.x, L.y, L.z, c.x, c.y, c.z, f.radius, tMin, Infinity, sSol);
   }
-  return sSol.code === HIT;
+  const c = f.center;
+  return (
+    sphereKernel(px, py, pz, L.x, L.y, L.z, c.x, c.y, c.z, f.radius, tMin, Infinity).code === HIT
+  );
 }
 
 /**
@@ -272,8 +264,6 @@ export function renderBand(
   const tOut = new Float32Array(width * bandRows);
   const primOut = new Uint8Array(width * bandRows);
   const shadowOut = new Uint8Array(width * bandRows);
-  const sSol = newSphereSolution();
-  const pSol = newPlaneSolution();
   const L = f.light;
   // Math.hypot is several times slower than sqrt in V8; these values are far from overflow.
   const pixelSize = Math.hypot(ex.x, ex.y, ex.z);
@@ -322,7 +312,7 @@ export function renderBand(
           const row = y0 + j * step;
           const r = f.sphereRegion;
           const inRegion = col >= r.x0 && col < r.x1 && row >= r.y0 && row < r.y1;
-          shadowed = occluded(f, px, py, pz, tMin, inRegion, sSol, pSol);
+          shadowed = occluded(f, px, py, pz, tMin, inRegion);
         }
         const cosView =
           Math.abs(nx * dx + ny * dy + nz * dz) / Math.sqrt(dx * dx + dy * dy + dz * dz);
