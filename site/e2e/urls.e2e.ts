@@ -388,5 +388,7 @@ describe(`${FUZZ_RUNS} malformed or hostile links`, () => {
     expect(problems.dialogs).toEqual([]);
     expect(problems.cspViolations).toEqual([]);
     expect(problems.foreignRequests).toEqual([]);
-  });
+    // 234 page loads: 411 s at load average 6 on 2 cores, past the suite's 600 s at load 10
+    // (seed 2071612702 timed out there and passed on its rerun), so this test gets 25 min.
+  }, 1_500_000);
 });
