@@ -45,9 +45,9 @@
       <h3 class="sub">Any plane</h3>
       <div class="prose">
         <p>
-          A plane anywhere is a point <Tex tex={sym('P0')} /> on it and a normal <Tex
-            tex={sym('n')}
-          />. The condition is (P − P₀)·n = 0:
+          A plane anywhere is a point <Tex tex={sym('P0')} /> on it and a normal
+          <span class="nowrap"><Tex tex={sym('n')} />.</span>
+          The condition is (P − P₀)·n = 0:
           <em>
             the dot product of a point with the normal is zero only for a plane through the origin
           </em>; in general it is the vector from P₀ to P that is perpendicular to n.
@@ -72,8 +72,10 @@
         <p>
           When D·n = 0 the division is not a compile error. IEEE 754 gives
           <Tex tex={`${fmt(1)}/0 = ${fmt(Infinity)}`} /> or, when the numerator is zero too,
-          <Tex tex={`0/0 = ${fmt(NaN)}`} />. An unchecked ∞ passes <code>t ≥ tMin</code> and becomes
-          a hit at infinity; NaN fails every comparison and silently becomes a miss. So test
+          <span class="nowrap"><Tex tex={`0/0 = ${fmt(NaN)}`} />.</span> An unchecked ∞ passes
+          <code>t ≥ tMin</code>
+          and becomes a hit at infinity; NaN fails every comparison and silently becomes a miss. So
+          test
           <code>denom === 0</code> first, then require a finite t in range (a tiny denominator can still
           overflow).
         </p>

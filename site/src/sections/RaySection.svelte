@@ -30,10 +30,12 @@
     <div class="lead">
       <div class="prose">
         <p>
-          A ray is a starting point <Tex tex={sym('O')} /> and a direction <Tex tex={sym('D')} />.
+          A ray is a starting point <Tex tex={sym('O')} /> and a direction
+          <span class="nowrap"><Tex tex={sym('D')} />.</span>
           Every point on it is <Tex tex={`${sym('O')} + ${sym('t')}\\,${sym('D')}`} /> for one number
-          <Tex tex={sym('t')} />: t = 0 is the origin, t = 1 is one step of D further. Negative t is
-          the half-line behind the origin, drawn dashed — on the line, but not on the ray.
+          <span class="nowrap"><Tex tex={sym('t')} />:</span> t = 0 is the origin, t = 1 is one step of
+          D further. Negative t is the half-line behind the origin, drawn dashed — on the line, but not
+          on the ray.
         </p>
         <p>
           <strong>t is a distance only when |D| = 1.</strong> Otherwise it counts steps of length |D|.

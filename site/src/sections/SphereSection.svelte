@@ -32,10 +32,10 @@
     <div class="lead">
       <div class="prose">
         <p>
-          A sphere is every point at distance <Tex tex={sym('r')} /> from its centre <Tex
-            tex={sym('C')}
-          />. Start with C at the origin — then L = O − C is just O — and the same steps work for
-          any centre. Squared distances keep square roots out until the very end.
+          A sphere is every point at distance <Tex tex={sym('r')} /> from its centre
+          <span class="nowrap"><Tex tex={sym('C')} />.</span> Start with C at the origin — then L = O
+          − C is just O — and the same steps work for any centre. Squared distances keep square roots
+          out until the very end.
         </p>
       </div>
       <Legend terms={['O', 'D', 't', 'C', 'r', 'L', 'a', 'b', 'c', 'Delta']} />
