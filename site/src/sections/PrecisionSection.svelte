@@ -35,9 +35,13 @@
   const rows = $derived(precisionTable(ps, oracle));
   const logDistance = $derived(Math.log10(store.current.precision.distance));
 
+  /** One distance for the table and the pair of images, rounded as a slider step shows it. */
+  function setDistance(d: number): void {
+    store.set('precision.distance', Math.min(1e8, Math.max(1, Number(d.toPrecision(3)))));
+  }
+
   function onslide(e: Event & { currentTarget: HTMLInputElement }): void {
-    const v = Number(e.currentTarget.value);
-    store.set('precision.distance', Math.min(1e8, Math.max(1, Number((10 ** v).toPrecision(3)))));
+    setDistance(10 ** Number(e.currentTarget.value));
   }
 
   const VERDICT: Record<string, string> = {
@@ -160,7 +164,10 @@
     </table>
   </div>
   <h3 class="sub">Seen: the textbook and the RTG formula in float32, one ray per pixel</h3>
-  <Later load={loadPair} props={{ distance: store.current.precision.distance }}>
+  <Later
+    load={loadPair}
+    props={{ distance: store.current.precision.distance, onDistance: setDistance }}
+  >
     {#snippet placeholder(mark, failed)}
       <p class="pair-wait" {@attach mark}>
         {failed ? `The pair could not be loaded (${failed}).` : 'Loading the pair of images…'}

@@ -32,9 +32,14 @@
   interface Props {
     /** The sphere's distance in radii (1 … 1e8); the slider starts here and follows changes. */
     distance?: number;
+    /**
+     * Called when the reader moves this slider, so that the page keeps one distance for its
+     * table and this pair; without it the slider sets the pair's own distance only.
+     */
+    onDistance?: (distance: number) => void;
   }
 
-  let { distance = 4096 }: Props = $props();
+  let { distance = 4096, onDistance }: Props = $props();
 
   const RESTORE_WAIT_MS = 1500;
   // A new distance is drawn once the slider rests this long: one pair costs a full GPU
@@ -48,6 +53,7 @@
 
   function onSlide(e: Event): void {
     current = clampDistance(10 ** Number((e.currentTarget as HTMLInputElement).value));
+    onDistance?.(current);
   }
 
   let mark = $state(false);
