@@ -398,6 +398,11 @@ describe('the precision pair', () => {
         page.locator('[data-kind="precision-pair"] label[for="pair-distance"]').textContent(),
       )
       .toContain('1.00·10^8');
+    // One distance: the pair's slider moves the section's table and the URL with it.
+    await expect
+      .poll(() => page.locator('label[for="distance-slider"]').textContent())
+      .toContain('10⁸');
+    await expect.poll(() => new URL(page.url()).hash).toContain('pd=100000000');
     await page.keyboard.press('Home');
     await expect
       .poll(() =>
