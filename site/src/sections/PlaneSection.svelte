@@ -74,8 +74,7 @@
           <Tex tex={`${fmt(1)}/0 = ${fmt(Infinity)}`} /> or, when the numerator is zero too,
           <span class="nowrap"><Tex tex={`0/0 = ${fmt(NaN)}`} />.</span> An unchecked ∞ passes
           <code>t ≥ tMin</code>
-          and becomes a hit at infinity; NaN fails every comparison and silently becomes a miss. So
-          test
+          and becomes a hit at infinity; NaN fails every comparison and silently becomes a miss. So test
           <code>denom === 0</code> first, then require a finite t in range (a tiny denominator can still
           overflow).
         </p>
