@@ -1,3 +1,4 @@
+import { cosSinDeg } from './degrees.js';
 import { miss } from './miss.js';
 import { solvePlane } from './kernel/plane.js';
 import { newPlaneSolution, newSphereSolution } from './kernel/solution.js';
@@ -46,12 +47,13 @@ export function mat4Transpose(m: Mat4): number[] {
 /**
  * M = T · Rx · Ry · Rz · S (rotation angles in degrees, Euler order 'XYZ' as three.js uses by
  * default), so the matrix the page builds is the one three.js would build for the same object.
+ * The sines and cosines come from cosSinDeg, not Math.sin/Math.cos, so every engine composes the
+ * same bits (and quarter turns are exact).
  */
 export function mat4Compose(translate: Vec3, rotateDeg: Vec3, scale: Vec3): number[] {
-  const rad = Math.PI / 180;
-  const [cx, sx] = [Math.cos(rotateDeg.x * rad), Math.sin(rotateDeg.x * rad)];
-  const [cy, sy] = [Math.cos(rotateDeg.y * rad), Math.sin(rotateDeg.y * rad)];
-  const [cz, sz] = [Math.cos(rotateDeg.z * rad), Math.sin(rotateDeg.z * rad)];
+  const [cx, sx] = cosSinDeg(rotateDeg.x);
+  const [cy, sy] = cosSinDeg(rotateDeg.y);
+  const [cz, sz] = cosSinDeg(rotateDeg.z);
   const rx = [1, 0, 0, 0, 0, cx, sx, 0, 0, -sx, cx, 0, 0, 0, 0, 1];
   const ry = [cy, 0, -sy, 0, 0, 1, 0, 0, sy, 0, cy, 0, 0, 0, 0, 1];
   const rz = [cz, sz, 0, 0, -sz, cz, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];

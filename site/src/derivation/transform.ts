@@ -17,6 +17,7 @@ import {
   type Vec3,
 } from 'rayhit';
 import type { Scene } from '../state/scene';
+import { angleBetweenDeg } from './angle';
 import { sym } from './colors';
 import { fmt, fmtVec, plain } from './fmt';
 import type { Step } from './types';
@@ -71,8 +72,7 @@ function compareNormals(m: readonly number[], inv: readonly number[], n: Vec3): 
         ? { x: 0, y: 1, z: 0 }
         : { x: 0, y: 0, z: 1 };
   const tangent = normalize(mat4TransformVector(m, cross(n, a)));
-  const cos = Math.min(1, Math.max(-1, dot(right, wrong)));
-  return { right, wrong, tangent, angleDeg: (Math.acos(cos) * 180) / Math.PI };
+  return { right, wrong, tangent, angleDeg: angleBetweenDeg(right, wrong) };
 }
 
 export function transformDerivation(scene: Scene): TransformDerivation {
