@@ -359,8 +359,13 @@ export interface SphereSolution {
   readonly valid: boolean;
   readonly result: Result;
   readonly intermediate?: SphereIntermediate;
-  /** Which root was chosen (for a hit). */
+  /** Which root was chosen (for a hit, or for the hit whose point overflows). */
   readonly chosen?: 't0' | 't1';
+  /**
+   * The hit the range rule chose when its point O + t·D rounds to ±∞ in the format: the
+   * result is then invalid-input (point components past the range are clamped to ±max).
+   */
+  readonly overflowHit?: HitResult;
   /** ρ = disc / (a·r²) = (r² − h²)/r², h the distance from the centre to the line. */
   readonly rho?: number;
   /** |L| + r, the scene's scale. */
@@ -389,6 +394,8 @@ export interface PlaneSolution {
   readonly valid: boolean;
   readonly result: Result;
   readonly intermediate?: PlaneIntermediate;
+  /** The hit whose point rounds to ±∞ (the result is then invalid-input); see SphereSolution. */
+  readonly overflowHit?: HitResult;
   /** κ = |n·D| / (|n||D|), the cosine between ray and normal. */
   readonly kappa?: number;
   /** |O| + |P₀|, the scene's scale. */
@@ -480,6 +487,58 @@ function absDot(a: readonly number[], b: readonly number[]): number {
   return a.reduce((sum, ai, i) => sum + Math.abs(ai * b[i]!), 0);
 }
 
+// ---------------------------------------------------------------------------------------------
+// The hit's point and the top of the format's range
+
+/**
+ * The smallest magnitude that rounds to ±∞: halfway between the largest finite value and
+ * 2^(emax+1), i.e. 2^(emax+1) − 2^(emax−p) (a tie rounds to the even 2^(emax+1), which is ∞).
+ */
+export function overflowThreshold(fmt: Format): Dy {
+  return { m: (1n << BigInt(fmt.p + 1)) - 1n, e: fmt.emax - fmt.p };
+}
+
+/** The largest finite value of the format. */
+const formatMax = (fmt: Format): number => (2 - 2 ** (1 - fmt.p)) * 2 ** fmt.emax;
+
+/**
+ * A point P_i = (A_i + B_i·√S) / den, den > 0, S ≥ 0, held exactly: the plane's
+ * (denom·O_i + numer·D_i)/denom has B = 0, the sphere's (a·O_i − b'·D_i ± D_i·√disc)/a does not.
+ */
+interface ExactPoint {
+  readonly A: readonly Dy[];
+  readonly B: readonly Dy[];
+  readonly S: Dy;
+  readonly den: Dy;
+}
+
+/** max_i |P_i| ≥ K exactly (K ≥ 0). */
+function pointReaches(p: ExactPoint, K: Dy): boolean {
+  const kd = mul(K, p.den);
+  return p.A.some((A, i) => {
+    const B = p.B[i]!;
+    // P_i ≥ K ⇔ A − K·den + B√S ≥ 0;  P_i ≤ −K ⇔ A + K·den + B√S ≤ 0
+    return signSqrtExpr(sub(A, kd), B, p.S) >= 0 || signSqrtExpr(add(A, kd), B, p.S) <= 0;
+  });
+}
+
+/**
+ * Whether the point O + t·D might come near the top of the format's range (a quick bound in
+ * doubles from the rounded t, with a factor-2 margin); only then is it decided exactly.
+ */
+function pointMayOverflow(src: { origin: V3; direction: V3 }, t: number, fmt: Format): boolean {
+  const bound = Math.max(
+    ...src.origin.map((o, i) => Math.abs(o) + Math.abs(t) * Math.abs(src.direction[i]!)),
+  );
+  return !(bound < 2 ** fmt.emax);
+}
+
+/** The point's components rounded to the format, those past its range clamped to ±max. */
+function clampPoint(point: V3, fmt: Format): V3 {
+  const m = formatMax(fmt);
+  return point.map((c) => Math.max(-m, Math.min(m, c))) as unknown as V3;
+}
+
 export function sphereExact(input: SphereInput): SphereExact | null {
   const { origin, direction, center, radius, tMin, tMax } = input;
   if (!isFiniteV3(origin) || !isFiniteV3(direction) || !isFiniteV3(center)) return null;
@@ -495,6 +554,23 @@ export function sphereExact(input: SphereInput): SphereExact | null {
   const c = sub(dot(L, L), mul(r, r));
   const disc = sub(mul(halfB, halfB), mul(a, c));
   return { O, D, C, r, L, a, halfB, c, disc, tMin, tMax, src: input };
+}
+
+/** The sphere's hit point at a root: P_i = (a·O_i − b'·D_i + s·D_i·√disc) / a. */
+function sphereExactPoint(x: SphereExact, root: Root): ExactPoint {
+  const s = dyInt(root.s);
+  return {
+    A: x.O.map((o, i) => sub(mul(x.a, o), mul(x.halfB, x.D[i]!))),
+    B: x.D.map((d) => mul(s, d)),
+    S: x.disc,
+    den: x.a,
+  };
+}
+
+/** Whether the hit point at a (finite) root rounds to ±∞ in the format. */
+function sphereOverflows(x: SphereExact, root: Root, fmt: Format): boolean {
+  if (!pointMayOverflow(x.src, rootValue(x, root, fmt), fmt)) return false;
+  return pointReaches(sphereExactPoint(x, root), overflowThreshold(fmt));
 }
 
 /** The sphere hit at a root, every component computed exactly and then rounded. */
@@ -542,7 +618,7 @@ export function classifySphere(
   fmt: Format,
   discSign: -1 | 0 | 1 = sign(x.disc),
   detail: Detail = 'full',
-): { result: Result; chosen?: 't0' | 't1' } {
+): { result: Result; chosen?: 't0' | 't1'; overflowHit?: HitResult } {
   if (discSign < 0) return { result: { hit: false, reason: 'no-real-roots' } };
   const xx = discSign === 0 && x.disc.m !== 0n ? { ...x, disc: ZERO } : x;
   const r0: Root = { s: -1 };
@@ -550,7 +626,13 @@ export function classifySphere(
   const pick = (root: Root, name: 't0' | 't1') => {
     // A root that rounds to ±∞ is not a hit (never a non-finite t); it lies past any finite t.
     if (!Number.isFinite(rootValue(xx, root, fmt))) return null;
-    return { result: sphereHit(xx, root, fmt, detail), chosen: name };
+    const hit = sphereHit(xx, root, fmt, detail);
+    // A hit whose point is past the format's range is no usable hit: invalid-input.
+    if (sphereOverflows(xx, root, fmt)) {
+      const overflowHit = { ...hit, point: clampPoint(hit.point, fmt) };
+      return { result: INVALID, chosen: name, overflowHit };
+    }
+    return { result: hit, chosen: name };
   };
   if (rootGe(xx, r0, x.tMin) && rootLe(xx, r0, x.tMax)) {
     const h = pick(r0, 't0');
@@ -575,7 +657,7 @@ export function solveSphere(
   const inp = fmt === F32 ? toF32(input) : input;
   const x = sphereExact(inp);
   if (!x) return { fmt, valid: false, result: INVALID };
-  const { result, chosen } = classifySphere(x, fmt, sign(x.disc), detail);
+  const { result, chosen, overflowHit } = classifySphere(x, fmt, sign(x.disc), detail);
   const dsign = sign(x.disc);
   const intermediate: SphereIntermediate = {
     a: roundDy(x.a, fmt),
@@ -598,6 +680,7 @@ export function solveSphere(
     result,
     intermediate,
     ...(chosen ? { chosen } : {}),
+    ...(overflowHit ? { overflowHit } : {}),
     rho: clean(rho),
     scale,
     dirLength: length3(src.direction),
@@ -631,16 +714,39 @@ function planeCmp(x: PlaneExact, m: number): -1 | 0 | 1 {
 }
 
 export function classifyPlane(x: PlaneExact, fmt: Format, detail: Detail = 'full'): Result {
+  return classifyPlaneFull(x, fmt, detail).result;
+}
+
+/** The plane's hit point: P_i = O_i + (numer/denom)·D_i = (denom·O_i + numer·D_i) / denom. */
+function planeExactPoint(x: PlaneExact): ExactPoint {
+  const s = x.denom.m < 0n ? dyInt(-1) : dyInt(1);
+  return {
+    A: x.O.map((o, i) => mul(s, add(mul(x.denom, o), mul(x.numer, x.D[i]!)))),
+    B: x.O.map(() => ZERO),
+    S: ZERO,
+    den: mul(s, x.denom),
+  };
+}
+
+/** classifyPlane, and the hit whose point rounds to ±∞ when that made it invalid-input. */
+function classifyPlaneFull(
+  x: PlaneExact,
+  fmt: Format,
+  detail: Detail,
+): { result: Result; overflowHit?: HitResult } {
   if (x.denom.m === 0n) {
-    return { hit: false, reason: x.numer.m === 0n ? 'in-plane' : 'parallel' };
+    return { result: { hit: false, reason: x.numer.m === 0n ? 'in-plane' : 'parallel' } };
   }
   const t = roundQuot(x.numer, x.denom, fmt);
   // Near-parallel: a t that overflows the format is reported as parallel, never as a hit.
-  if (!Number.isFinite(t)) return { hit: false, reason: 'parallel' };
-  if (planeCmp(x, x.tMin) < 0) return { hit: false, reason: 'behind' };
-  if (planeCmp(x, x.tMax) > 0) return { hit: false, reason: 'beyond' };
+  if (!Number.isFinite(t)) return { result: { hit: false, reason: 'parallel' } };
+  if (planeCmp(x, x.tMin) < 0) return { result: { hit: false, reason: 'behind' } };
+  if (planeCmp(x, x.tMax) > 0) return { result: { hit: false, reason: 'beyond' } };
+  const overflows =
+    pointMayOverflow(x.src, t, fmt) && pointReaches(planeExactPoint(x), overflowThreshold(fmt));
+  let hit: HitResult;
   if (detail === 't') {
-    return {
+    hit = {
       hit: true,
       reason: 'hit',
       t: clean(t),
@@ -648,22 +754,28 @@ export function classifyPlane(x: PlaneExact, fmt: Format, detail: Detail = 'full
       normal: NAN3,
       frontFace: x.denom.m < 0n,
     };
+  } else {
+    // P_i = O_i + (numer/denom)·D_i = (denom·O_i + numer·D_i) / denom
+    const point = x.O.map((o, i) =>
+      roundQuot(add(mul(x.denom, o), mul(x.numer, x.D[i]!)), x.denom, fmt),
+    ) as unknown as V3;
+    const nn = dot(x.n, x.n);
+    // N_i = n_i / |n| = n_i·√(n·n) / (n·n)
+    const normal = x.n.map((c) => roundSqrtExpr(ZERO, c, nn, nn, fmt)) as unknown as V3;
+    hit = {
+      hit: true,
+      reason: 'hit',
+      t: clean(t),
+      point: cleanV(point),
+      normal: cleanV(normal),
+      frontFace: x.denom.m < 0n,
+    };
   }
-  // P_i = O_i + (numer/denom)·D_i = (denom·O_i + numer·D_i) / denom
-  const point = x.O.map((o, i) =>
-    roundQuot(add(mul(x.denom, o), mul(x.numer, x.D[i]!)), x.denom, fmt),
-  ) as unknown as V3;
-  const nn = dot(x.n, x.n);
-  // N_i = n_i / |n| = n_i·√(n·n) / (n·n)
-  const normal = x.n.map((c) => roundSqrtExpr(ZERO, c, nn, nn, fmt)) as unknown as V3;
-  return {
-    hit: true,
-    reason: 'hit',
-    t: clean(t),
-    point: cleanV(point),
-    normal: cleanV(normal),
-    frontFace: x.denom.m < 0n,
-  };
+  // A hit whose point is past the format's range is no usable hit: invalid-input.
+  if (overflows) {
+    return { result: INVALID, overflowHit: { ...hit, point: clampPoint(hit.point, fmt) } };
+  }
+  return { result: hit };
 }
 
 /** Solve ray–plane exactly; `fmt` selects the output rounding (F32 also rounds the inputs). */
@@ -675,7 +787,7 @@ export function solvePlane(
   const inp = fmt === F32 ? toF32(input) : input;
   const x = planeExact(inp);
   if (!x) return { fmt, valid: false, result: INVALID };
-  const result = classifyPlane(x, fmt, detail);
+  const { result, overflowHit } = classifyPlaneFull(x, fmt, detail);
   const intermediate: PlaneIntermediate = {
     denom: clean(roundDy(x.denom, fmt)),
     numer: clean(roundDy(x.numer, fmt)),
@@ -690,6 +802,7 @@ export function solvePlane(
     valid: true,
     result,
     intermediate,
+    ...(overflowHit ? { overflowHit } : {}),
     kappa,
     scale: length3(inp.origin) + length3(inp.point),
     dirLength: dl,
@@ -749,10 +862,12 @@ export function sphereTolerance(sol: SphereSolution): Tolerance {
   // r·B/√(ρ + B) written as √(64u·S·r)·√(B/(ρ + B)), which stays finite when B overflows.
   const share = band === Infinity ? 1 : band / (rho + band);
   const along = ULPS * ulp(S, fmt) + Math.sqrt(ULPS * u * S * r) * Math.sqrt(share);
-  const t = sol.result.hit ? sol.result.t : 0;
+  const hit = sol.result.hit ? sol.result : sol.overflowHit;
+  const t = hit ? hit.t : 0;
   const oMax = Math.max(...x.src.origin.map(Math.abs));
   const dMax = Math.max(...x.src.direction.map(Math.abs));
-  const point = along + 4 * ulp(oMax + Math.abs(t) * dMax, fmt);
+  // Capped like the plane's: near the top of the range oMax + |t|·dMax itself may overflow.
+  const point = Math.min(along + 4 * ulp(oMax + Math.abs(t) * dMax, fmt), Number.MAX_VALUE);
   const normal = (point + 4 * ulp(S, fmt)) / r + 8 * u;
   return { t: divByLength(along, x.src.direction), point, normal, along };
 }
@@ -893,6 +1008,42 @@ export interface Analysis {
   readonly alternative?: Result;
   /** frontFace of the hit is within rounding of 0 = D·N */
   readonly frontFaceEither: boolean;
+  /**
+   * the hit's point lies within its tolerance of the top of the format's range (and is not
+   * computed exactly): whether it overflows is rounding, so the hit and invalid-input both pass
+   */
+  readonly pointEdge: boolean;
+}
+
+/**
+ * Whether the hit's point may round either side of the format's overflow threshold in a careful
+ * implementation: max_i |P_i| within the point tolerance of it, unless t and every t·D_i are
+ * exact (then the computed O_i + t·D_i is one correctly rounded addition, as the oracle's).
+ */
+function pointEdge(
+  p: ExactPoint,
+  t: number,
+  src: { origin: V3; direction: V3 },
+  tolPoint: number,
+  fmt: Format,
+  tExact: () => boolean,
+): boolean {
+  const T = overflowThreshold(fmt);
+  const bound = Math.max(
+    ...src.origin.map((o, i) => Math.abs(o) + Math.abs(t) * Math.abs(src.direction[i]!)),
+  );
+  // The quick bound is within a factor 2 of max|P_i|: far below the threshold, nothing to ask.
+  if (bound + 2 * tolPoint < 2 ** fmt.emax) return false;
+  const tol = dy(tolPoint);
+  const lo = cmp(T, tol) > 0 ? sub(T, tol) : ZERO;
+  if (!pointReaches(p, lo) || pointReaches(p, add(T, tol))) return false;
+  const tD = src.direction.map((d) => mul(dy(t), dy(d)));
+  return !(tExact() && allRepresentable(tD, fmt));
+}
+
+/** The other answer at the overflow edge: invalid-input for a hit, the hit for invalid-input. */
+function pointEdgeAlternative(sol: SphereSolution | PlaneSolution): Result {
+  return sol.result.hit ? INVALID : sol.overflowHit!;
 }
 
 const sameResult = (a: Result, b: Result): boolean =>
@@ -950,6 +1101,18 @@ export function analyzeSphere(sol: SphereSolution): Analysis | null {
     }
   }
   if (alternative && sameResult(alternative, sol.result)) alternative = undefined;
+  const hit = sol.result.hit ? sol.result : sol.overflowHit;
+  const edge =
+    hit !== undefined &&
+    pointEdge(
+      sphereExactPoint(x, { s: sol.chosen === 't0' ? -1 : 1 }),
+      hit.t,
+      x.src,
+      tolerance.point,
+      fmt,
+      () => exactChain ?? sphereExactChain(x, fmt),
+    );
+  if (edge && !alternative) alternative = pointEdgeAlternative(sol);
   // A grazing hit (expected or alternative) has D·N near 0: its frontFace is rounding.
   const frontFaceEither = (ffNear && !exactChain) || (band && alternative?.hit === true);
   return {
@@ -960,6 +1123,7 @@ export function analyzeSphere(sol: SphereSolution): Analysis | null {
     rangeEdge,
     ...(alternative ? { alternative } : {}),
     frontFaceEither,
+    pointEdge: edge,
   };
 }
 
@@ -993,6 +1157,18 @@ export function analyzePlane(sol: PlaneSolution): Analysis | null {
       }
     }
   }
+  const hit = sol.result.hit ? sol.result : sol.overflowHit;
+  const edge =
+    hit !== undefined &&
+    pointEdge(
+      planeExactPoint(x),
+      hit.t,
+      x.src,
+      tolerance.point,
+      fmt,
+      () => exactChain ?? planeExactChain(x, fmt),
+    );
+  if (edge && !alternative) alternative = pointEdgeAlternative(sol);
   const frontFaceEither = sol.result.hit && band;
   return {
     tolerance,
@@ -1002,5 +1178,6 @@ export function analyzePlane(sol: PlaneSolution): Analysis | null {
     rangeEdge,
     ...(alternative ? { alternative } : {}),
     frontFaceEither,
+    pointEdge: edge,
   };
 }

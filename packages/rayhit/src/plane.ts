@@ -1,5 +1,5 @@
 import { miss } from './miss.js';
-import { fround3, isVec3Like } from './vec3.js';
+import { atF32, isVec3Like } from './vec3.js';
 
 const INVALID = 6;
 import { planeKernel, planeNormal, solvePlane } from './kernel/plane.js';
@@ -169,5 +169,6 @@ export function intersectRayPlaneF32(ray: Ray, plane: Plane, range?: Range): Int
   const s = newPlaneSolution();
   solveRayPlane('f32', ray, plane, range, s);
   const result = planeIntersection(ray, s);
-  return result.hit ? { ...result, point: fround3(result.point) } : result;
+  // The point as the float32 kernel computed it when it checked that it is finite.
+  return result.hit ? { ...result, point: atF32(ray.origin, ray.direction, result.t) } : result;
 }

@@ -1,5 +1,5 @@
 import { miss } from './miss.js';
-import { fround3, isVec3Like } from './vec3.js';
+import { atF32, isVec3Like } from './vec3.js';
 
 const INVALID = 6;
 import { solveSphere, sphereKernel } from './kernel/sphere.js';
@@ -159,5 +159,6 @@ export function intersectRaySphereF32(ray: Ray, sphere: Sphere, range?: Range): 
   const s = newSphereSolution();
   solveRaySphere('f32', ray, sphere, range, s);
   const result = sphereIntersection(ray, s);
-  return result.hit ? { ...result, point: fround3(result.point) } : result;
+  // The point as the float32 kernel computed it when it checked that it is finite.
+  return result.hit ? { ...result, point: atF32(ray.origin, ray.direction, result.t) } : result;
 }

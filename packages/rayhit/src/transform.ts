@@ -1,5 +1,6 @@
 import { cosSinDeg } from './degrees.js';
 import { miss } from './miss.js';
+import { isFiniteVec3 } from './vec3.js';
 import { solvePlane } from './kernel/plane.js';
 import { newPlaneSolution, newSphereSolution } from './kernel/solution.js';
 import { solveSphere } from './kernel/sphere.js';
@@ -164,13 +165,19 @@ export function rayToObject(inverse: Mat4, ray: Ray): Ray {
   };
 }
 
+/**
+ * The world-space hit at t, or invalid-input when its point or normal is not finite there (the
+ * object-space kernel checked only its own point): never a hit at infinity.
+ */
 function worldHit(ray: Ray, t: number, inverse: Mat4, objectNormal: Vec3): Intersection {
   const d = ray.direction;
   const normal = transformNormal(inverse, objectNormal);
+  const point = { x: ray.origin.x + t * d.x, y: ray.origin.y + t * d.y, z: ray.origin.z + t * d.z };
+  if (!isFiniteVec3(point) || !isFiniteVec3(normal)) return miss(INVALID);
   return {
     hit: true,
     t,
-    point: { x: ray.origin.x + t * d.x, y: ray.origin.y + t * d.y, z: ray.origin.z + t * d.z },
+    point,
     normal,
     frontFace: d.x * normal.x + d.y * normal.y + d.z * normal.z < 0,
   };

@@ -47,6 +47,19 @@ export function at(origin: Vec3, direction: Vec3, t: number): Vec3 {
   };
 }
 
+/**
+ * origin + t·direction in float32 (inputs and every operation rounded), the point exactly as
+ * the float32 kernels compute it to check that it is finite.
+ */
+export function atF32(origin: Vec3, direction: Vec3, t: number): Vec3 {
+  const f = Math.fround;
+  return {
+    x: f(f(origin.x) + f(t * f(direction.x))),
+    y: f(f(origin.y) + f(t * f(direction.y))),
+    z: f(f(origin.z) + f(t * f(direction.z))),
+  };
+}
+
 /** A non-null object whose x, y, z are numbers (any value, NaN included). */
 export function isVec3Like(a: unknown): a is Vec3 {
   return (

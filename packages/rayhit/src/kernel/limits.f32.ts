@@ -7,3 +7,4 @@ export const PLANE_LO2 = 2 ** -120;
 export const MIN_NORMAL = 2 ** -126;
 export const POW2_LIMIT = 120;
 export const LEN2_MIN = 2 ** -101;
+export const FINITE_MAX = (2 - 2 ** -23) * 2 ** 127;

@@ -20,3 +20,5 @@ export const POW2_LIMIT = 1000;
  * length of such a vector is measured after an exact power-of-two rescaling.
  */
 export const LEN2_MIN = 2 ** -968;
+/** The largest finite number: a sum of squares above it has overflowed. */
+export const FINITE_MAX = Number.MAX_VALUE;

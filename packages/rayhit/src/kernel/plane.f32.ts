@@ -5,7 +5,8 @@
 // float32 twin plane.f32.ts is generated from this file (scripts/gen-f32.ts).
 //
 // D·n = 0 is tested exactly: an epsilon would depend on the scene's scale. A t that is not
-// finite (so nearly parallel that the division overflows) is a miss, never a hit at infinity.
+// finite (so nearly parallel that the division overflows) is a miss, never a hit at infinity;
+// a finite t whose point O + t·D is not finite is invalid-input (the scene leaves the range).
 // The plane's unit normal depends on the plane alone, so it is not part of the per-ray answer:
 // planeNormal gives it, once per plane for a batch.
 import * as limits from './limits.f32.js';
@@ -17,6 +18,7 @@ const PLANE_HI2 = limits.PLANE_HI2;
 const PLANE_LO2 = limits.PLANE_LO2;
 const MIN_NORMAL = limits.MIN_NORMAL;
 const POW2_LIMIT = limits.POW2_LIMIT;
+const FINITE_MAX = limits.FINITE_MAX;
 const HIT = 0;
 const PARALLEL = 1;
 const IN_PLANE = 2;
@@ -61,7 +63,20 @@ export function planeKernelF32(
     ww <= PLANE_HI2 &&
     tMin <= tMax
   ) {
-    return planeT(wx, wy, wz, dx, dy, dz, nx, ny, nz, tMin, tMax, 1);
+    const s = planeT(wx, wy, wz, dx, dy, dz, nx, ny, nz, tMin, tMax, 1);
+    const t = s.t;
+    // |O|² + |t·D|² finite: the hit point O + t·D is finite (a miss has t = NaN and passes).
+    // Otherwise the careful path computes the point and checks it.
+    if (
+      !(
+        Math.fround(
+          Math.fround(
+            Math.fround(Math.fround(ox * ox) + Math.fround(oy * oy)) + Math.fround(oz * oz),
+          ) + Math.fround(Math.fround(t * t) * dd),
+        ) > FINITE_MAX
+      )
+    )
+      return s;
   }
   return planeCareful(ox, oy, oz, dx, dy, dz, px, py, pz, nx, ny, nz, tMin, tMax);
 }
@@ -195,7 +210,20 @@ function planeCareful(
   ) {
     return invalid();
   }
-  return planeT(vx, vy, vz, ex, ey, ez, mx, my, mz, tMin, tMax, Math.fround(sN * sW));
+  const s = planeT(vx, vy, vz, ex, ey, ez, mx, my, mz, tMin, tMax, Math.fround(sN * sW));
+  const t = s.t;
+  // The hit's point O + t·D past the float range: no usable hit (invalid-input, never a hit
+  // at infinity); the intermediate values stay.
+  const qx = Math.fround(ox + Math.fround(t * dx));
+  const qy = Math.fround(oy + Math.fround(t * dy));
+  const qz = Math.fround(oz + Math.fround(t * dz));
+  if (
+    s.code === HIT &&
+    Math.fround(Math.fround(Math.fround(0 * qx) + Math.fround(0 * qy)) + Math.fround(0 * qz)) !== 0
+  ) {
+    return { code: INVALID, t: NaN, denom: s.denom, numer: s.numer, sN: s.sN };
+  }
+  return s;
 }
 /** True when a and b are non-zero but a·b falls below the normal range (or to zero). */
 function lossy(a: number, b: number): boolean {

@@ -2,7 +2,8 @@
 // float32 twin plane.f32.ts is generated from this file (scripts/gen-f32.ts).
 //
 // D·n = 0 is tested exactly: an epsilon would depend on the scene's scale. A t that is not
-// finite (so nearly parallel that the division overflows) is a miss, never a hit at infinity.
+// finite (so nearly parallel that the division overflows) is a miss, never a hit at infinity;
+// a finite t whose point O + t·D is not finite is invalid-input (the scene leaves the range).
 // The plane's unit normal depends on the plane alone, so it is not part of the per-ray answer:
 // planeNormal gives it, once per plane for a batch.
 
@@ -16,6 +17,7 @@ const PLANE_HI2 = limits.PLANE_HI2;
 const PLANE_LO2 = limits.PLANE_LO2;
 const MIN_NORMAL = limits.MIN_NORMAL;
 const POW2_LIMIT = limits.POW2_LIMIT;
+const FINITE_MAX = limits.FINITE_MAX;
 
 const HIT = 0;
 const PARALLEL = 1;
@@ -56,7 +58,11 @@ export function planeKernel(
     ww <= PLANE_HI2 &&
     tMin <= tMax
   ) {
-    return planeT(wx, wy, wz, dx, dy, dz, nx, ny, nz, tMin, tMax, 1);
+    const s = planeT(wx, wy, wz, dx, dy, dz, nx, ny, nz, tMin, tMax, 1);
+    const t = s.t;
+    // |O|² + |t·D|² finite: the hit point O + t·D is finite (a miss has t = NaN and passes).
+    // Otherwise the careful path computes the point and checks it.
+    if (!(ox * ox + oy * oy + oz * oz + t * t * dd > FINITE_MAX)) return s;
   }
   return planeCareful(ox, oy, oz, dx, dy, dz, px, py, pz, nx, ny, nz, tMin, tMax);
 }
@@ -187,7 +193,17 @@ function planeCareful(
   ) {
     return invalid();
   }
-  return planeT(vx, vy, vz, ex, ey, ez, mx, my, mz, tMin, tMax, sN * sW);
+  const s = planeT(vx, vy, vz, ex, ey, ez, mx, my, mz, tMin, tMax, sN * sW);
+  const t = s.t;
+  // The hit's point O + t·D past the float range: no usable hit (invalid-input, never a hit
+  // at infinity); the intermediate values stay.
+  const qx = ox + t * dx;
+  const qy = oy + t * dy;
+  const qz = oz + t * dz;
+  if (s.code === HIT && 0 * qx + 0 * qy + 0 * qz !== 0) {
+    return { code: INVALID, t: NaN, denom: s.denom, numer: s.numer, sN: s.sN };
+  }
+  return s;
 }
 
 /** True when a and b are non-zero but a·b falls below the normal range (or to zero). */

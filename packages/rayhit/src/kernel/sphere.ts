@@ -20,6 +20,7 @@ const HI2 = limits.HI2;
 const LO2 = limits.LO2;
 const POW2_LIMIT = limits.POW2_LIMIT;
 const LEN2_MIN = limits.LEN2_MIN;
+const FINITE_MAX = limits.FINITE_MAX;
 
 const HIT = 0;
 const BEHIND = 4;
@@ -48,9 +49,19 @@ export function sphereKernel(
   const ll = lx * lx + ly * ly + lz * lz;
   const r2 = r * r;
   const m = ll + r2;
+  // |O|² finite too: then the hit point O + t·D (|t·D| ≤ |L| + r) cannot overflow.
+  const oo = ox * ox + oy * oy + oz * oz;
   // One test covers the common case; NaN, ±Infinity, a zero direction and magnitudes whose
   // products would overflow or underflow all fail it and take the careful path.
-  if (!(a <= HI2 && a >= LO2 && m <= HI2 && m >= LO2 && r > 0 && tMin <= tMax)) {
+  if (!(
+    a <= HI2 &&
+    a >= LO2 &&
+    m <= HI2 &&
+    m >= LO2 &&
+    oo <= FINITE_MAX &&
+    r > 0 &&
+    tMin <= tMax
+  )) {
     return sphereCareful(ox, oy, oz, dx, dy, dz, cx, cy, cz, r, tMin, tMax);
   }
   const halfB = dx * lx + dy * ly + dz * lz;
@@ -161,9 +172,10 @@ export function solveSphere(
 }
 
 /**
- * Invalid input, or magnitudes outside the fast path's range. D is multiplied by sD and O, C,
- * r by sL, all powers of two: nothing is rounded, and the scaled problem's roots are exactly
- * t·sL/sD. The scaled problem then takes the fast path.
+ * Invalid input, or magnitudes outside the fast path's range. D is multiplied by sD and
+ * L = O − C, r by sL, all powers of two: nothing is rounded, and the scaled problem's roots are
+ * exactly t·sL/sD. The scaled problem then takes the fast path. A hit whose point O + t·D is
+ * not finite is invalid-input: the scene reaches past the float range.
  */
 function sphereCareful(
   ox: number,
@@ -223,30 +235,25 @@ function sphereCareful(
   if (!(a <= HI2 && a >= LO2 && m <= HI2 && m >= LO2 && rs > 0)) {
     return invalid(); // beyond what this precision can represent even after rescaling
   }
-  const s = sphereKernel(
-    ox * sL,
-    oy * sL,
-    oz * sL,
-    ex,
-    ey,
-    ez,
-    cx * sL,
-    cy * sL,
-    cz * sL,
-    rs,
-    tMin / st,
-    tMax / st,
-  );
+  // L itself as the origin and the centre at 0: the same L bits (kx − 0 = kx), and an origin
+  // that is small, so the scaled problem takes the fast path however large O is.
+  const s = sphereKernel(kx, ky, kz, ex, ey, ez, 0, 0, 0, rs, tMin / st, tMax / st);
   const t = s.t * st;
   // |t| overflows: no representable hit
   const lost = s.code === HIT && t - t !== 0;
+  // The hit's point O + t·D past the float range (O or C near its top): no usable hit.
+  const px = ox + t * dx;
+  const py = oy + t * dy;
+  const pz = oz + t * dz;
+  const outside = s.code === HIT && !lost && 0 * px + 0 * py + 0 * pz !== 0;
+  const none = lost || outside;
   return {
-    code: lost ? (t > 0 ? BEYOND : BEHIND) : s.code,
-    t: lost ? NaN : t,
-    vx: lost ? NaN : s.vx,
-    vy: lost ? NaN : s.vy,
-    vz: lost ? NaN : s.vz,
-    len: lost ? NaN : s.len,
+    code: lost ? (t > 0 ? BEYOND : BEHIND) : outside ? INVALID : s.code,
+    t: none ? NaN : t,
+    vx: none ? NaN : s.vx,
+    vy: none ? NaN : s.vy,
+    vz: none ? NaN : s.vz,
+    len: none ? NaN : s.len,
     a: s.a,
     halfB: s.halfB,
     c: s.c,
