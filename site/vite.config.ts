@@ -95,6 +95,8 @@ export default defineConfig({
     // are simpler to reason about with every asset a file served from 'self'.
     assetsInlineLimit: 0,
     chunkSizeWarningLimit: 1200,
+    // Every browser the page supports (ES2022) has <link rel=modulepreload>: no polyfill.
+    modulePreload: { polyfill: false },
   },
   // `?raw` imports read ../ports and ../vectors; allow the whole repository.
   server: { fs: { allow: [repoRoot] } },

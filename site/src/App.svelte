@@ -1,23 +1,11 @@
 <script lang="ts">
   import { store } from './state/store.svelte';
   import { ui } from './state/ui.svelte';
+  import { onMount } from 'svelte';
   import RaySection from './sections/RaySection.svelte';
-  import PlaneSection from './sections/PlaneSection.svelte';
-  import TransformSection from './sections/TransformSection.svelte';
-  import SphereSection from './sections/SphereSection.svelte';
-  import GeometricSection from './sections/GeometricSection.svelte';
-  import PrecisionSection from './sections/PrecisionSection.svelte';
-  import Later from './components/Later.svelte';
-  import CheatSheet from './sections/CheatSheet.svelte';
-
-  store.loadFromHash(location.hash);
-
-  // A link pasted into the address bar of an open page (or Back/Forward) changes only the hash.
-  $effect(() => {
-    const onhash = () => store.loadFromHash(location.hash);
-    window.addEventListener('hashchange', onhash);
-    return () => window.removeEventListener('hashchange', onhash);
-  });
+  import Deferred from './lazy/Deferred.svelte';
+  import { LazySections } from './lazy/sections.svelte';
+  import { whenFirstScreen } from './lazy/firstScreen';
 
   const TOC = [
     ['ray', 'Ray'],
@@ -33,13 +21,87 @@
 
   const IDS = new Set<string>(TOC.map(([id]) => id));
 
-  // Sections the first render does not need load later (components/later.ts). Sections appear
-  // top to bottom: the preview waits for the precision pair above it, which shares its code.
-  const loadPixels = () =>
-    Promise.all([import('./sections/Pixels.svelte'), import('./views/PrecisionPair.svelte')]).then(
-      ([m]) => m,
-    );
-  const loadCode = () => import('./sections/CodeSection.svelte');
+  // The first screen is the introduction and section 1; every later section is its own chunk,
+  // fetched once that screen is drawn and mounted top to bottom (lazy/sections.svelte.ts).
+  const lazy = new LazySections([
+    { id: 'plane', title: '2. Ray–plane', load: () => import('./sections/PlaneSection.svelte') },
+    {
+      id: 'transform',
+      title: '3. Moving the plane with a matrix',
+      load: () => import('./sections/TransformSection.svelte'),
+    },
+    { id: 'sphere', title: '4. Ray–sphere', load: () => import('./sections/SphereSection.svelte') },
+    {
+      id: 'geometric',
+      title: '5. The geometric view',
+      load: () => import('./sections/GeometricSection.svelte'),
+    },
+    {
+      id: 'precision',
+      title: '6. Precision',
+      load: () => import('./sections/PrecisionSection.svelte'),
+    },
+    {
+      id: 'pixels',
+      title: '7. From formulas to pixels',
+      load: () => import('./sections/Pixels.svelte'),
+    },
+    { id: 'code', title: '8. The code', load: () => import('./sections/CodeSection.svelte') },
+    {
+      id: 'cheat',
+      title: '9. Cheat sheet: every case',
+      load: () => import('./sections/CheatSheet.svelte'),
+    },
+  ]);
+
+  /** A hash that names a section is a place on the page, not a scene. */
+  const sectionOf = (hash: string): string | null => {
+    const id = hash.startsWith('#') ? hash.slice(1) : hash;
+    return IDS.has(id) ? id : null;
+  };
+
+  // Set by the reader's own scrolling, so a late re-scroll never takes them somewhere else.
+  let readerMoved = false;
+
+  /**
+   * Brings `id` (and every section above it) in, then shows it where the browser's own jump to
+   * the fragment would have put it had it been there from the start.
+   */
+  function goTo(id: string): void {
+    if (!lazy.has(id)) return;
+    readerMoved = false;
+    void lazy.ensure(id).then(() => {
+      if (!readerMoved && sectionOf(location.hash) === id)
+        document.getElementById(id)?.scrollIntoView({ block: 'start' });
+    });
+  }
+
+  const initial = sectionOf(location.hash);
+  if (initial === null) store.loadFromHash(location.hash);
+
+  onMount(() => {
+    const moved = (): void => {
+      readerMoved = true;
+    };
+    const input = ['wheel', 'touchstart', 'keydown', 'pointerdown'] as const;
+    for (const type of input) window.addEventListener(type, moved, { passive: true });
+    // A link pasted into the address bar of an open page (or Back/Forward) changes only the
+    // hash: a scene is loaded, a section (the header's links) is scrolled to with the scene kept.
+    const onhash = (): void => {
+      const id = sectionOf(location.hash);
+      if (id === null) store.loadFromHash(location.hash);
+      else goTo(id);
+    };
+    window.addEventListener('hashchange', onhash);
+    if (initial !== null) goTo(initial);
+    const ray = document.getElementById('ray');
+    if (ray) void whenFirstScreen(ray).then(() => lazy.all());
+    else void lazy.all();
+    return () => {
+      for (const type of input) window.removeEventListener(type, moved);
+      window.removeEventListener('hashchange', onhash);
+    };
+  });
 
   // The section the reader is in decides which summary is announced (see state/ui.svelte.ts).
   function track(e: Event): void {
@@ -48,13 +110,6 @@
     if (id && IDS.has(id)) ui.active = id as typeof ui.active;
   }
 </script>
-
-{#snippet later(id: string, title: string, mark: (el: Element) => void, failed: string | null)}
-  <section {id} class="section later" aria-labelledby="{id}-title" {@attach mark}>
-    <h2 id="{id}-title">{title}</h2>
-    <p>{failed ? `This section could not be loaded (${failed}).` : 'Loading…'}</p>
-  </section>
-{/snippet}
 
 <a class="skip" href="#ray">Skip to the first section</a>
 <header class="top">
@@ -89,22 +144,9 @@
     {/if}
   </div>
   <RaySection />
-  <PlaneSection />
-  <TransformSection />
-  <SphereSection />
-  <GeometricSection />
-  <PrecisionSection />
-  <Later load={loadPixels} props={{}}>
-    {#snippet placeholder(mark, failed)}
-      {@render later('pixels', '7. From formulas to pixels', mark, failed)}
-    {/snippet}
-  </Later>
-  <Later load={loadCode} props={{}}>
-    {#snippet placeholder(mark, failed)}
-      {@render later('code', '8. The code', mark, failed)}
-    {/snippet}
-  </Later>
-  <CheatSheet />
+  {#each lazy.sections as section (section.id)}
+    <Deferred {section} near={(id) => void lazy.ensure(id)} />
+  {/each}
 </main>
 <footer class="foot">
   <p>
@@ -226,9 +268,6 @@
     border-radius: 0.3rem;
     background: #fff;
     cursor: pointer;
-  }
-  .later {
-    min-height: 40rem;
   }
   .foot {
     border-top: 1px solid var(--border);

@@ -1,15 +1,14 @@
 // ViewModels for the 3D views, built only from the library's results (views draw, never solve).
-import { at, mat4TransformPoint, type Intersection } from 'rayhit';
+import { at, type Intersection } from 'rayhit';
 import type { Marker, TMark, V3, ViewModel } from '../views/types';
 import type { Scene } from '../state/scene';
 import type { GeometricDerivation } from './geometric';
 import type { PlaneDerivation } from './plane';
 import type { SphereDerivation } from './sphere';
-import type { TransformDerivation } from './transform';
-import { UNIT_SPHERE } from './transform';
 import { plain } from './fmt';
 
-function base(scene: Scene, kind: ViewModel['kind']) {
+/** What every view model starts from: the ray and the range. */
+export function base(scene: Scene, kind: ViewModel['kind']) {
   return {
     kind,
     origin: scene.ray.origin,
@@ -80,40 +79,6 @@ export function geometricView(
     ...sphereView(scene, d),
     kind: 'geometric',
     geometric: { tca: g.tca, closest: g.closest, halfChord: g.halfChord },
-  };
-}
-
-/** Section 3: the moved plane (in world space) and the ellipsoid (unit sphere + matrix). */
-export function transformView(scene: Scene, t: TransformDerivation): ViewModel {
-  const markers: Marker[] = [];
-  const pairs = [
-    [t.plane, t.planeNormals, 'plane hit'],
-    [t.sphere, t.sphereNormals, 'ellipsoid hit'],
-  ] as const;
-  for (const [r, normals, label] of pairs) {
-    if (!r.hit) continue;
-    markers.push({ t: r.t, point: r.point, label, kind: 'hit', normal: r.normal });
-    if (normals && normals.angleDeg > 0.01) {
-      markers.push({
-        t: r.t,
-        point: r.point,
-        label: 'M·n (wrong)',
-        kind: 'miss',
-        normal: normals.wrong,
-      });
-    }
-  }
-  const worldPlane =
-    t.planeNormals !== null
-      ? { point: mat4TransformPoint(t.matrix, scene.plane.point), normal: t.planeNormals.right }
-      : undefined;
-  return {
-    ...base(scene, 'transform'),
-    ...(worldPlane ? { plane: worldPlane } : {}),
-    sphere: UNIT_SPHERE,
-    matrix: t.matrix,
-    markers,
-    caseName: t.plane.hit ? 'hit' : t.plane.reason,
   };
 }
 

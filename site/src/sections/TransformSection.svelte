@@ -5,7 +5,7 @@
   import VecField from '../components/VecField.svelte';
   import PresetButtons from '../components/PresetButtons.svelte';
   import { transformDerivation } from '../derivation/transform';
-  import { transformView } from '../derivation/views';
+  import { transformView } from '../derivation/transformView';
   import { sym } from '../derivation/colors';
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';

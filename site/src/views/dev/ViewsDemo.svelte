@@ -12,14 +12,8 @@
   import { sphereDerivation } from '../../derivation/sphere';
   import { geometricDerivation } from '../../derivation/geometric';
   import { transformDerivation } from '../../derivation/transform';
-  import {
-    geometricView,
-    marksOf,
-    planeView,
-    rayView,
-    sphereView,
-    transformView,
-  } from '../../derivation/views';
+  import { geometricView, marksOf, planeView, rayView, sphereView } from '../../derivation/views';
+  import { transformView } from '../../derivation/transformView';
   import { at } from 'rayhit';
 
   const params = new URLSearchParams(location.search);
