@@ -1,5 +1,5 @@
 <script module lang="ts">
-  import { afterPaint, inAfterPaint } from './afterPaint';
+  import { afterPaint } from './afterPaint';
 
   // One ResizeObserver for every formula. It reports after the browser's own layout, so reading
   // scrollWidth there forces none; reading it right after each katex.render forced one layout
@@ -56,8 +56,10 @@
 
 <script lang="ts">
   // Renders one TeX string with KaTeX into this element (katex.render builds DOM nodes; no
-  // innerHTML). Re-renders only when the string changes; off screen, after the paint.
+  // innerHTML). Re-renders only when the string changes, patching the changed nodes in place;
+  // off screen, after the paint.
   import katex from 'katex';
+  import { patchChildren } from './patchDom';
 
   let {
     tex,
@@ -87,13 +89,16 @@
     if (tex === rendered) return;
     rendered = tex;
     try {
-      katex.render(block ? `\\displaystyle ${tex}` : tex, target, {
+      // A formula shown before is built aside and patched in: only what changed is redone.
+      const into = target.firstChild ? target.ownerDocument.createElement('span') : target;
+      katex.render(block ? `\\displaystyle ${tex}` : tex, into, {
         displayMode: display,
         trust: false,
         strict: 'error',
         throwOnError: true,
         output: 'htmlAndMathml',
       });
+      if (into !== target) patchChildren(target, into);
       failed = false;
       if (block || display) remeasure(target, measure);
     } catch (err) {
@@ -120,7 +125,8 @@
     if (!target || tex === rendered) return;
     void block;
     void display;
-    if (far.has(target) && !inAfterPaint()) afterPaint(catchUp);
+    // One job per formula, so the after-paint slices can stop between any two of them.
+    if (far.has(target)) afterPaint(catchUp);
     else typeset(target);
   });
 </script>

@@ -1,5 +1,5 @@
 import { afterAll, beforeAll, describe, expect, test, vi } from 'vitest';
-import { AFTER_PAINT_MEASURE, afterPaint, inAfterPaint } from './afterPaint';
+import { AFTER_PAINT_MEASURE, SLICE_MS, afterPaint, inAfterPaint } from './afterPaint';
 
 // Frames are run by hand, so a test can tell "in the frame" from "in the task after it".
 const frames: Array<() => void> = [];
@@ -44,20 +44,46 @@ describe('afterPaint', () => {
     expect(frames.length).toBe(0);
   });
 
-  test('a job that keeps queueing itself runs at most four times a task, then waits a frame', async () => {
+  test('a job that queues itself again runs once a round, and again after the next frame', async () => {
     let runs = 0;
     const again = (): void => {
       runs++;
-      if (runs < 6) afterPaint(again);
+      if (runs < 3) afterPaint(again);
     };
     afterPaint(again);
     runFrame();
     await nextTask();
-    expect(runs).toBe(4);
+    expect(runs).toBe(1);
     expect(frames.length).toBe(1);
     runFrame();
     await nextTask();
-    expect(runs).toBe(6);
+    expect(runs).toBe(2);
+    runFrame();
+    await nextTask();
+    expect(runs).toBe(3);
+    expect(frames.length).toBe(0);
+  });
+
+  test(`stops a slice after ${SLICE_MS} ms and goes on in the next task, without a frame`, async () => {
+    const busy = (ms: number): void => {
+      const t = performance.now();
+      while (performance.now() - t < ms);
+    };
+    const order: string[] = [];
+    // Each long job fills a slice by itself; the quick ones share one.
+    for (const name of ['long 1', 'long 2'])
+      afterPaint(() => {
+        order.push(name);
+        busy(SLICE_MS + 1);
+      });
+    for (const name of ['quick 1', 'quick 2']) afterPaint(() => order.push(name));
+    runFrame();
+    await nextTask();
+    expect(order).toEqual(['long 1']);
+    await nextTask();
+    expect(order).toEqual(['long 1', 'long 2']);
+    await nextTask();
+    expect(order).toEqual(['long 1', 'long 2', 'quick 1', 'quick 2']);
     expect(frames.length).toBe(0);
   });
 

@@ -78,8 +78,12 @@
     canvas.addEventListener('webglcontextlost', lost);
     canvas.addEventListener('webglcontextrestored', restored);
     const resize = (): void => {
-      // The padding box (inside the border) is what the canvas fills.
-      s.setSize(el.clientWidth, el.clientHeight, window.devicePixelRatio || 1);
+      // The padding box (inside the border) is what the canvas and the label overlay fill. Read
+      // here (after layout, from the observer) so placing labels each frame reads no layout.
+      const w = el.clientWidth;
+      const h = el.clientHeight;
+      layer?.setSize(w, h);
+      s.setSize(w, h, window.devicePixelRatio || 1);
     };
     const ro = new ResizeObserver(resize);
     ro.observe(el);

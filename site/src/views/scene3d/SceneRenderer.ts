@@ -68,6 +68,7 @@ import {
   type ViewFrame,
 } from '../geom';
 import { formatDistinct, formatTicks, niceStep, niceTicks } from '../format';
+import { softwareWebGL } from './software';
 
 /** A text label anchored at a point in view units; `cls` picks its CSS look. */
 export interface LabelSpec {
@@ -146,8 +147,12 @@ export class SceneRenderer {
   ) {
     // Ask for the context ourselves: without WebGL 2 this throws a clear error for the view's
     // notice, instead of three.js logging a console error first.
+    // Multisampling is what the CPU renderer spends most on (SwiftShader: 29 → 12 ms a frame
+    // for the sphere view, and the page's commit waits for it on every input): software WebGL
+    // gets aliased edges, every GPU keeps 4× MSAA.
+    const antialias = !softwareWebGL(canvas.ownerDocument);
     const context = canvas.getContext('webgl2', {
-      antialias: true,
+      antialias,
       alpha: false,
       depth: true,
       stencil: false,
@@ -155,7 +160,7 @@ export class SceneRenderer {
       preserveDrawingBuffer: false,
     });
     if (!context) throw new Error('WebGL 2 is not available');
-    this.renderer = new WebGLRenderer({ canvas, context, antialias: true, alpha: false });
+    this.renderer = new WebGLRenderer({ canvas, context, antialias, alpha: false });
     this.renderer.setClearColor(new Color(PAGE_BACKGROUND), 1);
     this.scene.add(new HemisphereLight(0xffffff, 0x8a8a8a, 2.4));
     const sun = new DirectionalLight(0xffffff, 1.6);

@@ -3,8 +3,9 @@ import { LabelLayer } from './labels';
 import type { LabelSpec, RenderReport, ScreenPoint } from './SceneRenderer';
 
 // A minimal stand-in for the DOM the layer touches: createElement, appendChild, textContent,
-// className, hidden, dataset, style (CSSOM) and offsetWidth. No innerHTML exists on it, so a
-// test passing here also shows the layer never needs it.
+// className, hidden, dataset and style (CSSOM). No innerHTML exists on it, so a test passing
+// here also shows the layer never needs it; no layout read (offsetWidth, clientWidth) exists on
+// it either, so a passing test shows the layer reads none.
 class FakeSpan {
   textContent: string | null = '';
   className = '';
@@ -15,21 +16,27 @@ class FakeSpan {
     transform: '',
     margin: '',
   };
-  measured = 0;
-  get offsetWidth(): number {
-    this.measured++;
-    return (this.textContent ?? '').length * 7;
-  }
   remove(): void {}
 }
+/** The fake text width: 7 px a character. */
+const textWidth = (text: string | null): number => (text ?? '').length * 7;
 function fakeRoot(width: number, height: number) {
   const children: FakeSpan[] = [];
+  const measured: string[] = [];
   const root = {
-    clientWidth: width,
-    clientHeight: height,
     children,
+    measured,
     ownerDocument: { createElement: () => new FakeSpan() },
     appendChild: (s: FakeSpan) => children.push(s),
+    /** A layer on this root, sized like the view, measuring text with textWidth. */
+    layer(): LabelLayer {
+      const layer = new LabelLayer(root as unknown as HTMLElement, (text) => {
+        measured.push(text);
+        return textWidth(text);
+      });
+      layer.setSize(width, height);
+      return layer;
+    },
   };
   return root;
 }
@@ -49,7 +56,7 @@ const pos = (s: FakeSpan): [number, number] => {
 describe('LabelLayer', () => {
   it('writes text as textContent and positions through the CSSOM', () => {
     const root = fakeRoot(400, 300);
-    const layer = new LabelLayer(root as unknown as HTMLElement);
+    const layer = root.layer();
     const r: RenderReport = { labels: [spec('<b>hit</b>')], labelPoints: [at(100, 100)] };
     layer.place(r);
     const s = root.children[0]!;
@@ -62,7 +69,7 @@ describe('LabelLayer', () => {
 
   it('keeps labels inside the view', () => {
     const root = fakeRoot(200, 150);
-    const layer = new LabelLayer(root as unknown as HTMLElement);
+    const layer = root.layer();
     layer.place({ labels: [spec('exit t = 3.6')], labelPoints: [at(195, 149)] });
     const [x, y] = pos(root.children[0]!);
     expect(x + 8 + 12 * 7).toBeLessThanOrEqual(200);
@@ -71,7 +78,7 @@ describe('LabelLayer', () => {
 
   it('steps a covering label down a line, and a covering handle label to the right', () => {
     const root = fakeRoot(600, 400);
-    const layer = new LabelLayer(root as unknown as HTMLElement);
+    const layer = root.layer();
     layer.place({
       labels: [
         spec('O', 'handle', { handle: 'O' }),
@@ -92,7 +99,7 @@ describe('LabelLayer', () => {
 
   it('keeps a marker label off a handle dot', () => {
     const root = fakeRoot(600, 400);
-    const layer = new LabelLayer(root as unknown as HTMLElement);
+    const layer = root.layer();
     layer.place({
       labels: [spec('C', 'handle', { handle: 'C' }), spec('hit (entry) t = 2')],
       labelPoints: [at(200, 100), at(150, 98)],
@@ -105,7 +112,7 @@ describe('LabelLayer', () => {
   it('spreads a crowd at one anchor over free lines below, above and to the left', () => {
     // Seen on a phone in the transform preset: hit, normal, window and M·n (wrong) near one point.
     const root = fakeRoot(360, 360);
-    const layer = new LabelLayer(root as unknown as HTMLElement);
+    const layer = root.layer();
     const texts = ['ellipsoid hit t = 3.08', 'plane hit t = 3.87', 'normal', 'M·n (wrong)'];
     const labels = [
       spec('P₀', 'handle', { handle: 'P0' }),
@@ -119,7 +126,13 @@ describe('LabelLayer', () => {
         const [x, y] = pos(c);
         const m = /^(-?\d+)px 0 0 (-?\d+)px$/.exec(c.style.margin)!;
         const h = c.className.includes('handle') ? 19 : 16;
-        return { t: c.textContent, x: x + Number(m[2]), y: y + Number(m[1]), w: c.offsetWidth, h };
+        return {
+          t: c.textContent,
+          x: x + Number(m[2]),
+          y: y + Number(m[1]),
+          w: textWidth(c.textContent),
+          h,
+        };
       });
     // Every marker is shown, and no two shown boxes overlap; the view keeps them all inside.
     for (const t of texts.slice(0, 2)) expect(boxes.map((b) => b.t)).toContain(t);
@@ -140,16 +153,16 @@ describe('LabelLayer', () => {
 
   it('puts a handle label that the right edge pushes onto its dot left of the handle', () => {
     const root = fakeRoot(300, 200);
-    const layer = new LabelLayer(root as unknown as HTMLElement);
+    const layer = root.layer();
     layer.place({ labels: [spec('P₀', 'handle', { handle: 'P0' })], labelPoints: [at(295, 100)] });
     const s = root.children[0]!;
     const x = pos(s)[0] + 9; // the box's left edge (the margin adds 9 px)
-    expect(x + s.offsetWidth).toBeLessThanOrEqual(295 - 9 - 4);
+    expect(x + textWidth(s.textContent)).toBeLessThanOrEqual(295 - 9 - 4);
   });
 
   it('drops a tick label that would cover a marker label', () => {
     const root = fakeRoot(600, 400);
-    const layer = new LabelLayer(root as unknown as HTMLElement);
+    const layer = root.layer();
     layer.place({
       labels: [spec('exit t = 3.6'), spec('t=4', 'tick'), spec('t=1', 'tick')],
       labelPoints: [at(300, 200), at(310, 205), at(100, 300)],
@@ -159,17 +172,30 @@ describe('LabelLayer', () => {
     expect(far.hidden).toBe(false);
   });
 
-  it('hides labels behind the camera and measures a label again only when its text changes', () => {
+  it('hides labels behind the camera and measures the text each shown label has now', () => {
     const root = fakeRoot(600, 400);
-    const layer = new LabelLayer(root as unknown as HTMLElement);
+    const layer = root.layer();
     const labels = [spec('a'), spec('b')];
     layer.place({ labels, labelPoints: [at(10, 50), { x: 0, y: 0, visible: false }] });
-    const [a, b] = root.children as [FakeSpan, FakeSpan];
+    const [, b] = root.children as [FakeSpan, FakeSpan];
     expect(b.hidden).toBe(true);
+    expect(root.measured).toEqual(['a']);
     layer.place({ labels, labelPoints: [at(20, 60), at(5, 5)] });
-    expect(a.measured).toBe(1);
+    expect(root.measured).toEqual(['a', 'a', 'b']);
     layer.place({ labels: [spec('changed'), spec('b')], labelPoints: [at(20, 60), at(5, 5)] });
-    expect(a.measured).toBe(2);
+    expect(root.measured).toEqual(['a', 'a', 'b', 'changed', 'b']);
     expect(b.hidden).toBe(false);
+  });
+
+  it('clamps to the size it was given, and does not clamp before it knows one', () => {
+    const root = fakeRoot(200, 150);
+    const unsized = new LabelLayer(root as unknown as HTMLElement, (t) => textWidth(t));
+    unsized.place({ labels: [spec('exit t = 3.6')], labelPoints: [at(195, 149)] });
+    expect(pos(root.children[0]!)).toEqual([195, 149]);
+    unsized.setSize(200, 150);
+    unsized.place({ labels: [spec('exit t = 3.6')], labelPoints: [at(195, 149)] });
+    const [x, y] = pos(root.children[0]!);
+    expect(x).toBeLessThan(195);
+    expect(y).toBeLessThan(149);
   });
 });

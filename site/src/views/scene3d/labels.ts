@@ -2,7 +2,54 @@
 // textContent and positions through the CSSOM (element.style), so a strict CSP (no inline
 // styles, no innerHTML) holds.
 
-import type { RenderReport } from './SceneRenderer';
+import type { LabelSpec, RenderReport } from './SceneRenderer';
+
+type LabelClass = LabelSpec['cls'];
+
+/**
+ * The width (px, border box) a label of class `cls` showing `text` takes; `sample` is a span of
+ * that class in the overlay. Called only for a text not measured before.
+ */
+export type TextMeasure = (text: string, cls: LabelClass, sample: HTMLElement) => number;
+
+/**
+ * Label widths from canvas 2D text metrics in each class's computed font, cached per string.
+ * Reading a span's offsetWidth after the frame's DOM writes forced a whole-page layout on every
+ * input (the hit labels change text each time); measureText lays nothing out.
+ */
+export function canvasTextMeasure(doc: Document): TextMeasure {
+  const ctx = doc.createElement('canvas').getContext('2d');
+  const looks = new Map<LabelClass, { font: string; extra: number }>();
+  const widths = new Map<string, number>();
+  return (text, cls, sample) => {
+    // No 2D canvas (very rare): the layout read, as before.
+    if (!ctx) return sample.offsetWidth;
+    const key = `${cls}|${text}`;
+    const known = widths.get(key);
+    if (known !== undefined) return known;
+    let look = looks.get(cls);
+    if (!look) {
+      // Once per class: a style read (no layout) of a span that already has the class.
+      const cs = getComputedStyle(sample);
+      const px = (v: string): number => parseFloat(v) || 0;
+      look = {
+        font: `${cs.fontStyle} ${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`,
+        extra:
+          px(cs.paddingLeft) +
+          px(cs.paddingRight) +
+          px(cs.borderLeftWidth) +
+          px(cs.borderRightWidth),
+      };
+      looks.set(cls, look);
+    }
+    ctx.font = look.font;
+    const w = Math.ceil(ctx.measureText(text).width + look.extra);
+    // Every new t makes new strings: keep the cache from growing without bound.
+    if (widths.size >= 2000) widths.clear();
+    widths.set(key, w);
+    return w;
+  };
+}
 
 /** Line height (px): a label covering an earlier one moves a line down or up. */
 const CROWD_Y = 16;
@@ -21,9 +68,23 @@ const OFFSET = {
 
 export class LabelLayer {
   private spans: HTMLSpanElement[] = [];
-  private measured = new WeakMap<HTMLSpanElement, { key: string; w: number }>();
+  private readonly measure: TextMeasure;
+  /** The overlay's size (px), from the view's ResizeObserver: no layout read per frame. */
+  private width = 0;
+  private height = 0;
 
-  constructor(private readonly root: HTMLElement) {}
+  constructor(
+    private readonly root: HTMLElement,
+    measure?: TextMeasure,
+  ) {
+    this.measure = measure ?? canvasTextMeasure(root.ownerDocument);
+  }
+
+  /** The overlay's size in CSS pixels (0 until known: labels are then not clamped). */
+  setSize(width: number, height: number): void {
+    this.width = width;
+    this.height = height;
+  }
 
   place(r: RenderReport): void {
     const doc = this.root.ownerDocument;
@@ -32,7 +93,7 @@ export class LabelLayer {
       this.root.appendChild(s);
       this.spans.push(s);
     }
-    // Writes first, then one round of reads (widths), then the positions: a single layout.
+    // Nothing here reads layout: widths come from text metrics, the size from a ResizeObserver.
     const shown: Array<{
       s: HTMLSpanElement;
       o: { readonly x: number; readonly y: number };
@@ -69,17 +130,9 @@ export class LabelLayer {
       if (s.style.margin !== margin) s.style.margin = margin;
       shown.push({ s, o, ax: p.x, ay: p.y, cls: l.cls });
     });
-    const W = this.root.clientWidth;
-    const H = this.root.clientHeight;
-    // Measure only labels whose text or class changed (a read forces layout; orbiting doesn't).
-    const widths = shown.map(({ s }) => {
-      const key = `${s.className}|${s.textContent ?? ''}`;
-      const known = this.measured.get(s);
-      if (known && known.key === key) return known.w;
-      const w = s.offsetWidth;
-      this.measured.set(s, { key, w });
-      return w;
-    });
+    const W = this.width;
+    const H = this.height;
+    const widths = shown.map(({ s, cls }) => this.measure(s.textContent ?? '', cls, s));
     type Box = { x: number; y: number; w: number; h: number };
     const placed: Box[] = [];
     // Handle dots are obstacles too: a label over a handle would hide what to grab.
