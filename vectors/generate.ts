@@ -128,6 +128,7 @@ type Flag =
   | 'extreme-magnitude'
   | 'unnormalized'
   | 'range-edge'
+  | 'point-overflow'
   | 'invalid'
   | 'regression';
 
@@ -148,6 +149,7 @@ const FLAG_ORDER: readonly Flag[] = [
   'extreme-magnitude',
   'unnormalized',
   'range-edge',
+  'point-overflow',
   'invalid',
   'regression',
 ];
@@ -231,6 +233,17 @@ function expectationBlocks(
   }
   if (an32?.frontFaceEither) flags.add('front-face-either-32');
   if (an32?.anyAcceptable) flags.add('any-acceptable-32');
+  if (sol32.overflowHit || an32?.pointEdge) flags.add('point-overflow');
+  for (const [an, sol] of [
+    [an64, sol64],
+    [an32, sol32],
+  ] as const) {
+    // One alternative per expectation: an overflow edge must not hide behind another allowance.
+    const edgeAlt = sol.result.hit ? 'invalid-input' : 'hit';
+    if (an?.pointEdge && an.alternative?.reason !== edgeAlt) {
+      throw new Error('generate: a case at the point-overflow edge has another alternative');
+    }
+  }
   out.tolerance32 = tolJson(an32);
   return out;
 }
@@ -258,6 +271,7 @@ function finishFlags(
 ): Flag[] {
   if (!sol.valid) flags.add('invalid');
   if (an?.rangeEdge) flags.add('range-edge');
+  if (sol.overflowHit || an?.pointEdge) flags.add('point-overflow');
   return FLAG_ORDER.filter((f) => flags.has(f));
 }
 
@@ -1167,6 +1181,92 @@ function sphereCases(): Built[] {
     1.5e150,
   );
 
+  // --- the hit's point at the top of the float range (issue 2): O + t·D must be finite, and a
+  // point that rounds to finite is finite. Every step below is exact after the implementations'
+  // power-of-two rescaling, so the only rounding is the last addition, as in the oracle.
+  const MAX = Number.MAX_VALUE;
+  const F32_MAX = (2 - 2 ** -23) * 2 ** 127;
+  const X: V3 = [1, 0, 0];
+  S(
+    {
+      id: 'sphere/point-overflow-just-finite',
+      comment:
+        'origin at the centre (1.8e308, 0, 0), r = 2^969: the exit point MAX + 2^969 (a quarter ulp above MAX) rounds to MAX, a hit',
+      flags: ['extreme-magnitude'],
+      want: 'hit',
+    },
+    [MAX, 0, 0],
+    X,
+    [MAX, 0, 0],
+    2 ** 969,
+  );
+  S(
+    {
+      id: 'sphere/point-overflow-just-past',
+      comment:
+        'the same with r = 2^970: the exit point MAX + 2^970 is halfway to 2^1024 and rounds to infinity: invalid-input, never a hit at infinity',
+      flags: ['extreme-magnitude'],
+      want: 'invalid-input',
+    },
+    [MAX, 0, 0],
+    X,
+    [MAX, 0, 0],
+    2 ** 970,
+  );
+  S(
+    {
+      id: 'sphere/point-overflow-range-picks-far-root',
+      comment:
+        'tMin past the entry: the range picks the exit t1 = 3.5·2^1022, whose point 4.5·2^1022 overflows: invalid-input (the entry is not used instead)',
+      flags: ['extreme-magnitude'],
+      want: 'invalid-input',
+    },
+    [2 ** 1022, 0, 0],
+    X,
+    [3 * 2 ** 1022, 0, 0],
+    1.5 * 2 ** 1022,
+    2 ** 1022,
+  );
+  S(
+    {
+      id: 'sphere/point-overflow-near-root-finite',
+      comment:
+        'the same sphere from tMin = 0: the entry t0 = 2^1021 at x = 1.5·2^1022 is finite, a hit (the far side past the range does not matter)',
+      flags: ['extreme-magnitude'],
+      want: 'hit',
+    },
+    [2 ** 1022, 0, 0],
+    X,
+    [3 * 2 ** 1022, 0, 0],
+    1.5 * 2 ** 1022,
+  );
+  S(
+    {
+      id: 'sphere/point-overflow-f32-just-finite',
+      comment:
+        'origin at the centre (3.4e38, 0, 0), r = 2^102: in float32 the exit point F32_MAX + 2^102 rounds to F32_MAX, a hit (float64: an ordinary hit)',
+      flags: ['extreme-magnitude'],
+      want: 'hit',
+    },
+    [F32_MAX, 0, 0],
+    X,
+    [F32_MAX, 0, 0],
+    2 ** 102,
+  );
+  S(
+    {
+      id: 'sphere/point-overflow-f32-just-past',
+      comment:
+        'r = 2^103: in float32 the exit point is halfway to 2^128 and rounds to infinity, invalid-input; float64 holds it, a hit',
+      flags: ['extreme-magnitude'],
+      want: 'hit',
+    },
+    [F32_MAX, 0, 0],
+    X,
+    [F32_MAX, 0, 0],
+    2 ** 103,
+  );
+
   // --- regressions: the defects the usual formulas have
   S(
     {
@@ -1766,6 +1866,88 @@ function planeCases(): Built[] {
       scale3(hn, s),
     );
   }
+
+  // --- the hit's point at the top of the float range (issue 2), t and t·D exact as above
+  const MAX = Number.MAX_VALUE;
+  const F32_MAX = (2 - 2 ** -23) * 2 ** 127;
+  P(
+    {
+      id: 'plane/point-overflow-just-finite',
+      comment:
+        'origin (MAX, 0, -1), D = (2^969, 0, 1), plane z = 0: t = 1 and the point MAX + 2^969 rounds to MAX, a hit',
+      flags: ['extreme-magnitude'],
+      want: 'hit',
+    },
+    [MAX, 0, -1],
+    [2 ** 969, 0, 1],
+    [MAX, 0, 0],
+    Zp,
+  );
+  P(
+    {
+      id: 'plane/point-overflow-just-past',
+      comment:
+        'the same with D = (2^970, 0, 1): t = 1 is finite but the point MAX + 2^970 rounds to infinity: invalid-input, not parallel and never a hit',
+      flags: ['extreme-magnitude'],
+      want: 'invalid-input',
+    },
+    [MAX, 0, -1],
+    [2 ** 970, 0, 1],
+    [MAX, 0, 0],
+    Zp,
+  );
+  P(
+    {
+      id: 'plane/point-overflow-far-t',
+      comment:
+        'D = (1e10, 0, 1e-300), plane z = 1: t = 1e300 is finite, t·D_x = 1e310 is not: invalid-input (float32: D_z rounds to 0, parallel)',
+      flags: ['near-parallel'],
+      want: 'invalid-input',
+    },
+    Z,
+    [1e10, 0, 1e-300],
+    Zp,
+    Zp,
+  );
+  P(
+    {
+      id: 'plane/point-overflow-f32-far-t',
+      comment:
+        'D = (1e20, 0, 1e-20), plane z = 1: t = 1e20, the point x = 1e40 is past float32 (invalid-input there) and an ordinary hit in float64',
+      flags: ['near-parallel'],
+      want: 'hit',
+    },
+    Z,
+    [1e20, 0, 1e-20],
+    Zp,
+    Zp,
+  );
+  P(
+    {
+      id: 'plane/point-overflow-f32-just-finite',
+      comment:
+        'origin (F32_MAX, 0, -1), D = (2^102, 0, 1): t = 1, in float32 the point F32_MAX + 2^102 rounds to F32_MAX, a hit',
+      flags: ['extreme-magnitude'],
+      want: 'hit',
+    },
+    [F32_MAX, 0, -1],
+    [2 ** 102, 0, 1],
+    [F32_MAX, 0, 0],
+    Zp,
+  );
+  P(
+    {
+      id: 'plane/point-overflow-f32-just-past',
+      comment:
+        'D = (2^103, 0, 1): in float32 the point is halfway to 2^128 and rounds to infinity, invalid-input; float64 holds it, a hit',
+      flags: ['extreme-magnitude'],
+      want: 'hit',
+    },
+    [F32_MAX, 0, -1],
+    [2 ** 103, 0, 1],
+    [F32_MAX, 0, 0],
+    Zp,
+  );
 
   // --- regressions
   P(

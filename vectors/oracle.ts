@@ -672,7 +672,8 @@ export function solveSphere(
   const rho = roundQuot(x.disc, mul(x.a, rsq));
   const src = x.src;
   const Lf = src.origin.map((o, i) => o - src.center[i]!);
-  const scale = length3(Lf) + inp.radius;
+  // Capped at the largest double: a scene near the top of the range has a finite scale.
+  const scale = Math.min(length3(Lf) + inp.radius, Number.MAX_VALUE);
   return {
     fmt,
     detail,
@@ -804,7 +805,7 @@ export function solvePlane(
     intermediate,
     ...(overflowHit ? { overflowHit } : {}),
     kappa,
-    scale: length3(inp.origin) + length3(inp.point),
+    scale: Math.min(length3(inp.origin) + length3(inp.point), Number.MAX_VALUE),
     dirLength: dl,
     exact: x,
   };
@@ -861,13 +862,17 @@ export function sphereTolerance(sol: SphereSolution): Tolerance {
   // 64 ulps of the scale, widened as 1/√ρ near grazing (capped at ρ = 0 by the band).
   // r·B/√(ρ + B) written as √(64u·S·r)·√(B/(ρ + B)), which stays finite when B overflows.
   const share = band === Infinity ? 1 : band / (rho + band);
-  const along = ULPS * ulp(S, fmt) + Math.sqrt(ULPS * u * S * r) * Math.sqrt(share);
+  // √(64u·S)·√r where 64u·S·r itself overflows (a radius near 1e300).
+  const su = ULPS * u * S * r;
+  const root = Number.isFinite(su) ? Math.sqrt(su) : Math.sqrt(ULPS * u * S) * Math.sqrt(r);
+  const along = ULPS * ulp(S, fmt) + root * Math.sqrt(share);
   const hit = sol.result.hit ? sol.result : sol.overflowHit;
   const t = hit ? hit.t : 0;
   const oMax = Math.max(...x.src.origin.map(Math.abs));
   const dMax = Math.max(...x.src.direction.map(Math.abs));
-  // Capped like the plane's: near the top of the range oMax + |t|·dMax itself may overflow.
-  const point = Math.min(along + 4 * ulp(oMax + Math.abs(t) * dMax, fmt), Number.MAX_VALUE);
+  // Near the top of the range oMax + |t|·dMax itself may overflow: 4 ulps of the largest double.
+  const far = Math.min(oMax + Math.abs(t) * dMax, Number.MAX_VALUE);
+  const point = Math.min(along + 4 * ulp(far, fmt), Number.MAX_VALUE);
   const normal = (point + 4 * ulp(S, fmt)) / r + 8 * u;
   return { t: divByLength(along, x.src.direction), point, normal, along };
 }
@@ -888,8 +893,9 @@ export function planeTolerance(sol: PlaneSolution): Tolerance {
   const denom = x.denom.m === 0n ? 0 : Math.max(Math.abs(roundDy(x.denom)), Number.MIN_VALUE);
   const t = x.denom.m === 0n ? 0 : Math.abs(roundQuot(x.numer, x.denom));
   const { normal: n, point: P, origin: O, direction: D } = x.src;
+  // A zero n_i contributes nothing (also when |P_i| + |O_i| overflows: no 0·∞).
   const spread = n.reduce(
-    (sum, ni, i) => sum + Math.abs(ni) * (Math.abs(P[i]!) + Math.abs(O[i]!)),
+    (sum, ni, i) => (ni === 0 ? sum : sum + Math.abs(ni) * (Math.abs(P[i]!) + Math.abs(O[i]!))),
     0,
   );
   // Plus the underflow floor: each of the ~4 roundings may lose half the smallest subnormal.
@@ -901,7 +907,8 @@ export function planeTolerance(sol: PlaneSolution): Tolerance {
   const along = Math.min(tolT * dl, Number.MAX_VALUE);
   const oMax = Math.max(...x.src.origin.map(Math.abs));
   const dMax = Math.max(...x.src.direction.map(Math.abs));
-  const point = Math.min(along + 4 * ulp(oMax + t * dMax, fmt), Number.MAX_VALUE);
+  const far = Math.min(oMax + t * dMax, Number.MAX_VALUE);
+  const point = Math.min(along + 4 * ulp(far, fmt), Number.MAX_VALUE);
   return { t: tolT, point, normal: 8 * u, along };
 }
 
@@ -979,6 +986,36 @@ export function sphereExactChain(x: SphereExact, fmt: Format): boolean {
   if (!representable(q, fmt)) return false;
   const roots = [add(neg(x.halfB), neg(sq)), add(neg(x.halfB), sq)];
   return roots.every((rt) => quotRepresentable(rt, x.a, fmt));
+}
+
+/**
+ * sphereExactChain for the scene an implementation's rescaling computes: L and r divided by the
+ * power of two near max(|L|, r), D by the one near |D| (exact), so a scene whose squares leave
+ * the format's range (a radius of 2^969) is still judged on what the scaled arithmetic rounds.
+ */
+export function sphereScaledExactChain(x: SphereExact, fmt: Format): boolean {
+  if (!allRepresentable(x.L, fmt)) return false;
+  const L = x.L.map((l) => roundDy(l, fmt));
+  const r = roundDy(x.r, fmt);
+  const eL = exponentOf(Math.max(r, ...L.map(Math.abs)));
+  const eD = exponentOf(Math.max(...x.src.direction.map(Math.abs)));
+  const origin = L.map((l) => ldexp(l, -eL));
+  const direction = x.src.direction.map((d) => ldexp(d, -eD));
+  const radius = ldexp(r, -eL);
+  // The scaling must itself be exact (no component scaled into the subnormals).
+  const back = [...origin.map((l) => ldexp(l, eL)), ...direction.map((d) => ldexp(d, eD))];
+  if (!back.every((v, i) => v === [...L, ...x.src.direction][i]) || ldexp(radius, eL) !== r) {
+    return false;
+  }
+  const scaled = sphereExact({
+    origin: origin as unknown as V3,
+    direction: direction as unknown as V3,
+    center: [0, 0, 0],
+    radius,
+    tMin: 0,
+    tMax: Infinity,
+  });
+  return scaled !== null && sphereExactChain(scaled, fmt);
 }
 
 export function planeExactChain(x: PlaneExact, fmt: Format): boolean {
@@ -1110,7 +1147,7 @@ export function analyzeSphere(sol: SphereSolution): Analysis | null {
       x.src,
       tolerance.point,
       fmt,
-      () => exactChain ?? sphereExactChain(x, fmt),
+      () => (exactChain ?? sphereExactChain(x, fmt)) || sphereScaledExactChain(x, fmt),
     );
   if (edge && !alternative) alternative = pointEdgeAlternative(sol);
   // A grazing hit (expected or alternative) has D·N near 0: its frontFace is rounding.
