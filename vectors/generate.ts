@@ -1913,13 +1913,13 @@ function planeCases(): Built[] {
     {
       id: 'plane/point-overflow-f32-far-t',
       comment:
-        'D = (1e20, 0, 1e-20), plane z = 1: t = 1e20, the point x = 1e40 is past float32 (invalid-input there) and an ordinary hit in float64',
+        'D = (2^15, 0, 2^-15), plane z = 2^100: t = 2^115 and the point x = 2^130 is past float32 (invalid-input there), an ordinary hit in float64',
       flags: ['near-parallel'],
       want: 'hit',
     },
     Z,
-    [1e20, 0, 1e-20],
-    Zp,
+    [2 ** 15, 0, 2 ** -15],
+    [0, 0, 2 ** 100],
     Zp,
   );
   P(

@@ -9,7 +9,8 @@ use crate::{Float, Intersection, Plane, Range, Ray, Reason, Vec3};
 /// Returns the hit (`t`, `point`, the plane's unit normal, `front_face = D·n < 0`) or why
 /// not: `Parallel` when D·n = 0 with the origin off the plane (or when t is not finite),
 /// `InPlane` when the ray lies in the plane, `Behind` / `Beyond` when t is outside the range,
-/// `InvalidInput` for non-finite numbers, a zero direction or normal, or a bad range.
+/// `InvalidInput` for non-finite numbers, a zero direction or normal, or a bad range, and for
+/// a finite t whose point O + t·D is not finite (the scene reaches past the float range).
 /// There is no epsilon: D·n is tested against exactly zero, then t must be finite.
 ///
 /// ```
@@ -71,8 +72,9 @@ pub fn intersect_ray_plane<F: Float>(
     }
     let point = ray.at(t);
     if !point.is_finite() {
-        // Same near-parallel case: t is finite but the crossing point is not representable.
-        return Intersection::Miss(Reason::Parallel);
+        // t is finite but O + t·D is past the float range: no usable hit, and not parallel
+        // either (D·n ≠ 0 and t is known). The scene leaves the range: invalid input.
+        return Intersection::Miss(Reason::InvalidInput);
     }
     Intersection::Hit {
         t,

@@ -14,7 +14,7 @@ use crate::{Float, Intersection, Range, Ray, Reason, Sphere};
 /// Returns the hit (`t`, `point`, the outward unit normal, `front_face = D·normal < 0`,
 /// so `false` from inside) or why not: `NoRealRoots` (Δ' < 0), `Behind` (both roots
 /// < t_min), `Beyond` (no root in range, some ≥ t_min), `InvalidInput` (non-finite numbers,
-/// zero direction, radius ≤ 0, bad range). A tangent ray hits at its double root. Inputs far
+/// zero direction, radius ≤ 0, bad range, or a hit whose point O + t·D is not finite). A tangent ray hits at its double root. Inputs far
 /// from 1 (1e-150 to 1e150 in `f64`, and beyond) are handled by exact power-of-two
 /// rescaling, which changes no rounding.
 ///
@@ -102,7 +102,8 @@ pub fn intersect_ray_sphere<F: Float>(
     let t = t + F::ZERO; // −0 → +0
     let point = ray.at(t);
     if !point.is_finite() {
-        // Only for scenes near the float limit: a hit we cannot represent is no hit.
+        // Only for scenes near the float limit: the hit the range picks has no representable
+        // point, so it is no hit (and the other root is not tried: it is not the contract's hit).
         return Intersection::Miss(Reason::InvalidInput);
     }
     // Hit − C = h + offset·D, both at the sphere's own scale: unlike L + t·D, this does not

@@ -158,6 +158,42 @@ both!(plane_near_parallel_with_overflowing_t_is_parallel, {
     assert_eq!(miss(r), Reason::Parallel);
 });
 
+both!(plane_finite_t_with_an_overflowing_point_is_invalid_input, {
+    // t = 1 exactly, the point F::MAX + ulp/2 rounds to infinity: not parallel, never a hit.
+    let (max, half_ulp) = if F::MAX_EXP > 200 {
+        (f64::MAX, 2f64.powi(970))
+    } else {
+        (f64::from(f32::MAX), 2f64.powi(103))
+    };
+    let floor = plane([max, 0., 0.], [0., 0., 1.]);
+    let r = intersect_ray_plane(ray::<F>([max, 0., -1.], [half_ulp, 0., 1.]), floor, all());
+    assert_eq!(miss(r), Reason::InvalidInput);
+    // a quarter ulp rounds back to F::MAX: a hit there
+    let (t, point, _, _) = hit(intersect_ray_plane(
+        ray::<F>([max, 0., -1.], [half_ulp / 2., 0., 1.]),
+        floor,
+        all(),
+    ));
+    assert_eq!((t, point.x), (F::ONE, F::from_f64(max)));
+});
+
+both!(sphere_exit_point_past_the_range_is_invalid_input, {
+    let (max, half_ulp) = if F::MAX_EXP > 200 {
+        (f64::MAX, 2f64.powi(970))
+    } else {
+        (f64::from(f32::MAX), 2f64.powi(103))
+    };
+    let from_centre = ray::<F>([max, 0., 0.], [1., 0., 0.]);
+    let r = intersect_ray_sphere(from_centre, sphere([max, 0., 0.], half_ulp), all());
+    assert_eq!(miss(r), Reason::InvalidInput);
+    let (_, point, _, _) = hit(intersect_ray_sphere(
+        from_centre,
+        sphere([max, 0., 0.], half_ulp / 2.),
+        all(),
+    ));
+    assert_eq!(point.x, F::from_f64(max));
+});
+
 both!(
     plane_origin_on_the_plane_hits_at_zero_only_when_t_min_is_zero,
     {
