@@ -34,6 +34,9 @@
     padding: 0.5rem 0.75rem;
     background: #fff;
     min-width: 0;
+    /* Each step its own paint and layout island: a formula changing in one step repaints that
+       step, not every step of the page (the page's one paint layer re-walked 9000 px each edit). */
+    contain: content;
   }
   li.decides {
     background: var(--highlight);

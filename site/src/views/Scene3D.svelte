@@ -373,6 +373,9 @@
     overflow: hidden;
     background: #ffffff;
     outline-offset: 2px;
+    /* Its size comes from the width and aspect ratio alone: labels moving every frame lay out
+       and repaint only inside the view. */
+    contain: strict;
   }
   @media (min-width: 600px) {
     .view {

@@ -102,15 +102,7 @@ export class SceneRenderer {
   private readonly scene = new Scene();
   private readonly content = new Group();
   private readonly handleGroup = new Group();
-  private readonly geo = {
-    cyl: new CylinderGeometry(1, 1, 1, 14, 1, false),
-    cone: new ConeGeometry(1, 1, 16, 1, false),
-    ball: new SphereGeometry(1, 20, 14),
-    sphere: new SphereGeometry(1, 56, 36),
-    square: new PlaneGeometry(2, 2),
-    grid: gridGeometry(8),
-    wire: sphereWireGeometry(),
-  };
+  private readonly geo: ReturnType<typeof sceneGeometry>;
   private readonly mats = new Map<string, Material>();
   /** The model as given (world units) and its bounds, which size the keyboard and drag steps. */
   private model: ViewModel | null = null;
@@ -150,7 +142,9 @@ export class SceneRenderer {
     // Multisampling is what the CPU renderer spends most on (SwiftShader: 29 → 12 ms a frame
     // for the sphere view, and the page's commit waits for it on every input): software WebGL
     // gets aliased edges, every GPU keeps 4× MSAA.
-    const antialias = !softwareWebGL(canvas.ownerDocument);
+    const software = softwareWebGL(canvas.ownerDocument);
+    const antialias = !software;
+    this.geo = sceneGeometry(software);
     const context = canvas.getContext('webgl2', {
       antialias,
       alpha: false,
@@ -721,6 +715,23 @@ export class SceneRenderer {
       });
     }
   }
+}
+
+/**
+ * The shared meshes' shapes. Software WebGL shades every vertex on the CPU: there the spheres get
+ * fewer facets, within about half a pixel of the true outline at the sizes drawn (the surface
+ * at 400 px across: 40 segments miss the circle by 0.6 px; a 14 px handle dot at 12: 0.2 px).
+ */
+function sceneGeometry(software: boolean) {
+  return {
+    cyl: new CylinderGeometry(1, 1, 1, 14, 1, false),
+    cone: new ConeGeometry(1, 1, 16, 1, false),
+    ball: software ? new SphereGeometry(1, 12, 8) : new SphereGeometry(1, 20, 14),
+    sphere: software ? new SphereGeometry(1, 40, 26) : new SphereGeometry(1, 56, 36),
+    square: new PlaneGeometry(2, 2),
+    grid: gridGeometry(8),
+    wire: sphereWireGeometry(),
+  };
 }
 
 /** Grid lines over the square [-1, 1]², n cells a side, in the z = 0 plane. */
