@@ -7,7 +7,9 @@
 // Contract (the same as packages/rayhit): R(t) = O + tD with t in units of |D|; the hit is the
 // smallest root with tMin <= t <= tMax (a closed range; tMax may be +Infinity); `normal` is the
 // unit geometric normal (the plane's normal normalised, the sphere's outward normal);
-// frontFace = dot(D, normal) < 0. A miss carries a reason code, never a sentinel t.
+// frontFace = dot(D, normal) < 0. A miss carries a reason code, never a sentinel t. A hit
+// whose point O + tD is not a finite float is RAYHIT_INVALID_INPUT (vectors/README.md, "The
+// hit's point"): every function that sees O checks it.
 //
 // Non-finite input: GLSL ES 3.00 does not guarantee NaN/Inf semantics (isnan/isinf "may"
 // return false, and comparisons with NaN may be folded away), so finiteness is decided on the
@@ -88,6 +90,16 @@ bool rayhitRangeValid(float tMin, float tMax) {
   return !rayhitIsNaN(tMin) && !rayhitIsNaN(tMax) && tMin <= tMax;
 }
 
+// A hit must have a finite point: O + t·D past the float range (an origin or centre near
+// 3.4e38, or t·D overflowing at a far near-parallel crossing) is invalid input, never a hit
+// at infinity. A select, not a branch (see the note on shape above).
+RayHit rayhitFinitePoint(RayHit h, vec3 o, vec3 d) {
+  bool outside = h.hit && !rayhitFiniteBits(rayhitMaxAbsBits(o + h.t * d));
+  // Field by field: WebGL does not allow ?: on structures.
+  return RayHit(h.hit && !outside, outside ? 0.0 : h.t, outside ? vec3(0.0) : h.normal,
+                h.frontFace && !outside, outside ? RAYHIT_INVALID_INPUT : h.reason);
+}
+
 // The exponent field of the magnitude with bits m, clamped to [1, 253] so that 2^e and 2^-e
 // are both normal floats (a zero or subnormal m scales like the smallest normal).
 uint rayhitExponentBits(uint m) {
@@ -151,11 +163,20 @@ RayhitPlaneFrom rayhitPlaneFrom(vec3 o, vec3 p0, vec3 n) {
 }
 
 // The rest of the plane query, for the direction's half `dir` of the ray with direction d.
+// Without the origin it cannot check the hit's point: the overload below, which takes o, does
+// (a caller whose points are finite by construction, e.g. a bounded scene, may use this one).
 RayHit rayhitPlaneSolve(RayhitPlaneFrom f, RayhitDir dir, vec3 d, float tMin, float tMax) {
   bool valid = f.valid && dir.valid && rayhitRangeValid(tMin, tMax);
   float denom = dot(f.n, dir.d);
-  // t = (numer / denom) · 2^eW · 2^-eD, as (numer / denom) · unscale(w) · scale(d).
-  float t = (f.numer / denom) * f.unscale * dir.s;
+  // t = (numer / denom) · 2^eW · 2^-eD, as (numer / denom) · unscale(w) · scale(d). The two
+  // powers of two are applied smaller first when |numer / denom| ≥ 1 and larger first below, so
+  // no intermediate overflows (or underflows) where t itself is a normal float (t = 2^115 from
+  // 2^30 · 2^100 · 2^-15 was ∞, read as parallel).
+  float q = f.numer / denom;
+  float lo = min(f.unscale, dir.s);
+  float hi = max(f.unscale, dir.s);
+  bool big = abs(q) >= 1.0;
+  float t = (q * (big ? lo : hi)) * (big ? hi : lo);
   int reason = !valid ? RAYHIT_INVALID_INPUT
              : denom == 0.0 ? (f.numer == 0.0 ? RAYHIT_IN_PLANE : RAYHIT_PARALLEL)
              : !rayhitIsFinite(t) ? RAYHIT_PARALLEL
@@ -165,8 +186,14 @@ RayHit rayhitPlaneSolve(RayhitPlaneFrom f, RayhitDir dir, vec3 d, float tMin, fl
   return rayhitResult(reason, t, f.normal, d);
 }
 
+// The same for the ray O + tD, a hit only when its point is finite too (the library's rule).
+RayHit rayhitPlaneSolve(RayhitPlaneFrom f, RayhitDir dir, vec3 o, vec3 d, float tMin,
+                        float tMax) {
+  return rayhitFinitePoint(rayhitPlaneSolve(f, dir, d, tMin, tMax), o, d);
+}
+
 RayHit rayhitIntersectPlane(vec3 o, vec3 d, vec3 p0, vec3 n, float tMin, float tMax) {
-  return rayhitPlaneSolve(rayhitPlaneFrom(o, p0, n), rayhitDir(d), d, tMin, tMax);
+  return rayhitPlaneSolve(rayhitPlaneFrom(o, p0, n), rayhitDir(d), o, d, tMin, tMax);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -236,6 +263,7 @@ RayHit rayhitSphereChoose(RayhitSphereInput s, bool realRoots, float ts0, float 
 }
 
 // The rest of the sphere query, for the direction's half `dir` of the ray with direction d.
+// Like rayhitPlaneSolve, it cannot check the hit's point without the origin: see the overload.
 RayHit rayhitSphereSolve(RayhitSphereFrom f, RayhitDir dir, vec3 d, float tMin, float tMax) {
   RayhitSphereInput s = rayhitSphereInput(f, dir, tMin, tMax);
   float a = dot(s.d, s.d);
@@ -257,8 +285,14 @@ RayHit rayhitSphereSolve(RayhitSphereFrom f, RayhitDir dir, vec3 d, float tMin, 
   return rayhitSphereChoose(s, disc >= 0.0, ts0, ts1, closest - h, closest + h, d, tMin, tMax);
 }
 
+// The same for the ray O + tD, a hit only when its point is finite too.
+RayHit rayhitSphereSolve(RayhitSphereFrom f, RayhitDir dir, vec3 o, vec3 d, float tMin,
+                         float tMax) {
+  return rayhitFinitePoint(rayhitSphereSolve(f, dir, d, tMin, tMax), o, d);
+}
+
 RayHit rayhitIntersectSphere(vec3 o, vec3 d, vec3 c, float r, float tMin, float tMax) {
-  return rayhitSphereSolve(rayhitSphereFrom(o, c, r), rayhitDir(d), d, tMin, tMax);
+  return rayhitSphereSolve(rayhitSphereFrom(o, c, r), rayhitDir(d), o, d, tMin, tMax);
 }
 
 // The textbook variant, kept for the precision comparison only: b = 2 D·L, Δ = b² − 4ac and
@@ -280,8 +314,9 @@ RayHit rayhitIntersectSphereTextbook(vec3 o, vec3 d, vec3 c, float r, float tMin
   float sqrtDisc = sqrt(max(disc, 0.0));
   float ts0 = (-b - sqrtDisc) / (2.0 * a);
   float ts1 = (-b + sqrtDisc) / (2.0 * a);
-  return rayhitSphereChoose(s, disc >= 0.0, ts0, ts1, s.l + ts0 * s.d, s.l + ts1 * s.d, d, tMin,
-                            tMax);
+  return rayhitFinitePoint(rayhitSphereChoose(s, disc >= 0.0, ts0, ts1, s.l + ts0 * s.d,
+                                              s.l + ts1 * s.d, d, tMin, tMax),
+                           o, d);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -295,5 +330,6 @@ RayHit rayhitIntersectTransformedSphere(vec3 o, vec3 d, mat4 worldToObject, floa
   vec3 dObj = (worldToObject * vec4(d, 0.0)).xyz;
   RayHit h = rayhitIntersectSphere(oObj, dObj, vec3(0.0), 1.0, tMin, tMax);
   vec3 nWorld = normalize(transpose(mat3(worldToObject)) * h.normal);
-  return rayhitResult(h.reason, h.t, nWorld, d);
+  // The object-space point is on the unit sphere; the world point is checked here.
+  return rayhitFinitePoint(rayhitResult(h.reason, h.t, nWorld, d), o, d);
 }
