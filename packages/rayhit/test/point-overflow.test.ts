@@ -174,7 +174,7 @@ function checkSphere(input: SphereInput, fmt: Format, name: string): void {
   if (got.hit) t.libHits++;
   if (sol.overflowHit) {
     t.overflow++;
-    if (got.reason === 'invalid-input') t.overflowInvalid++;
+    if (!got.hit && got.reason === 'invalid-input') t.overflowInvalid++;
     // The exact point rounds to ±∞: never a hit, unless the point is within rounding of the edge.
     if (got.hit && !analyzeSphere(sol)!.pointEdge) {
       throw new Error(
@@ -183,7 +183,7 @@ function checkSphere(input: SphereInput, fmt: Format, name: string): void {
     }
   }
   // Beyond 1e±150 invalid-input is always an allowed answer; anything else must be right.
-  if (got.reason !== 'invalid-input' && j.verdict.why) {
+  if (!(!got.hit && got.reason === 'invalid-input') && j.verdict.why) {
     throw new Error(`${name}: ${j.verdict.why}\n  input: ${JSON.stringify(input)}`);
   }
 }
@@ -201,14 +201,14 @@ function checkPlane(input: PlaneInput, fmt: Format, name: string): void {
   if (got.hit) t.libHits++;
   if (sol.overflowHit) {
     t.overflow++;
-    if (got.reason === 'invalid-input') t.overflowInvalid++;
+    if (!got.hit && got.reason === 'invalid-input') t.overflowInvalid++;
     if (got.hit && !analyzePlane(sol)!.pointEdge) {
       throw new Error(
         `${name}: a hit where the exact point overflows\n  input: ${JSON.stringify(input)}`,
       );
     }
   }
-  if (got.reason !== 'invalid-input' && j.verdict.why) {
+  if (!(!got.hit && got.reason === 'invalid-input') && j.verdict.why) {
     throw new Error(`${name}: ${j.verdict.why}\n  input: ${JSON.stringify(input)}`);
   }
 }
