@@ -104,6 +104,8 @@ export class SceneRenderer {
   private readonly handleGroup = new Group();
   private readonly geo: ReturnType<typeof sceneGeometry>;
   private readonly mats = new Map<string, Material>();
+  /** Dashed tubes' shapes by dash count. */
+  private readonly dashes = new Map<number, BufferGeometry>();
   /** The model as given (world units) and its bounds, which size the keyboard and drag steps. */
   private model: ViewModel | null = null;
   private bounds: Bounds = { center: v3(0, 0, 0), radius: 1 };
@@ -332,6 +334,7 @@ export class SceneRenderer {
     this.content.clear();
     this.handleGroup.clear();
     for (const g of Object.values(this.geo)) g.dispose();
+    for (const g of this.dashes.values()) g.dispose();
     for (const m of this.mats.values()) m.dispose();
     this.renderer.dispose();
   }
@@ -390,13 +393,14 @@ export class SceneRenderer {
     px: number,
     opacity = 1,
     overlay = false,
+    shape: BufferGeometry = this.geo.cyl,
   ): Mesh | null {
     const d = sub(q, p);
     const l = len(d);
     const u = normalize(d);
     if (!u || !(l > 0) || !isFiniteV(p)) return null;
     const m = new Mesh(
-      this.geo.cyl,
+      shape,
       overlay ? this.mat('overlay', colour) : this.mat('basic', colour, opacity),
     );
     m.position.set(p.x + d.x / 2, p.y + d.y / 2, p.z + d.z / 2);
@@ -409,14 +413,14 @@ export class SceneRenderer {
     return m;
   }
 
-  /** A tube made of `n` dashes. */
+  /** A tube made of `n` dashes: one mesh (one draw call, not n). */
   private dashed(p: V3, q: V3, colour: string, px: number, n: number, overlay = false): void {
-    const d = sub(q, p);
-    for (let i = 0; i < n; i++) {
-      const a = add(p, scale(d, i / n));
-      const b = add(p, scale(d, (i + 0.55) / n));
-      this.tube(a, b, colour, px, 1, overlay);
+    let shape = this.dashes.get(n);
+    if (!shape) {
+      shape = dashedCylinder(this.geo.cyl, n);
+      this.dashes.set(n, shape);
     }
+    this.tube(p, q, colour, px, 1, overlay, shape);
   }
 
   /** An arrow from p along unit u, length l, with a cone head; `overlay` draws it on top. */
@@ -732,6 +736,39 @@ function sceneGeometry(software: boolean) {
     grid: gridGeometry(8),
     wire: sphereWireGeometry(),
   };
+}
+
+/**
+ * `n` dashes along the unit cylinder's axis (y from −½ to ½), each 0.55 of its 1/n share, as
+ * one geometry: copies of `cyl` squeezed and moved into place.
+ */
+function dashedCylinder(cyl: BufferGeometry, n: number): BufferGeometry {
+  const pos = cyl.getAttribute('position');
+  const nor = cyl.getAttribute('normal');
+  const index = cyl.getIndex();
+  if (!index) throw new Error('dashedCylinder: the cylinder geometry has no index');
+  const k = pos.count;
+  const positions = new Float32Array(k * 3 * n);
+  const normals = new Float32Array(k * 3 * n);
+  const indices: number[] = [];
+  for (let i = 0; i < n; i++) {
+    const centre = -0.5 + (i + 0.275) / n;
+    for (let v = 0; v < k; v++) {
+      const o = (i * k + v) * 3;
+      positions[o] = pos.getX(v);
+      positions[o + 1] = centre + pos.getY(v) * (0.55 / n);
+      positions[o + 2] = pos.getZ(v);
+      normals[o] = nor.getX(v);
+      normals[o + 1] = nor.getY(v);
+      normals[o + 2] = nor.getZ(v);
+    }
+    for (let j = 0; j < index.count; j++) indices.push(index.getX(j) + i * k);
+  }
+  const g = new BufferGeometry();
+  g.setAttribute('position', new Float32BufferAttribute(positions, 3));
+  g.setAttribute('normal', new Float32BufferAttribute(normals, 3));
+  g.setIndex(indices);
+  return g;
 }
 
 /** Grid lines over the square [-1, 1]², n cells a side, in the z = 0 plane. */
