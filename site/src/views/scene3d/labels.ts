@@ -43,7 +43,9 @@ export function canvasTextMeasure(doc: Document): TextMeasure {
       looks.set(cls, look);
     }
     ctx.font = look.font;
-    const w = Math.ceil(ctx.measureText(text).width + look.extra);
+    // The labels' white-space: nowrap collapses runs of spaces ('hit  t = 2'); measureText does not.
+    const shown = text.replace(/\s+/g, ' ').trim();
+    const w = Math.ceil(ctx.measureText(shown).width + look.extra);
     // Every new t makes new strings: keep the cache from growing without bound.
     if (widths.size >= 2000) widths.clear();
     widths.set(key, w);
