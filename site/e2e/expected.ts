@@ -186,7 +186,7 @@ export async function precisionMismatches(page: Page, scene: Scene): Promise<str
       });
       return { heads, rows };
     });
-  // The oracle is loaded lazily by the page; wait until every exact t is in.
+  // The section (with the oracle) loads after the first screen; wait until every exact t is in.
   let table = await read();
   for (let i = 0; i < 300 && table && table.rows.some((r) => r.exact === '…'); i++) {
     await page.waitForTimeout(100);

@@ -219,7 +219,9 @@ const MISSING = `(webgl) => {
   }
   if (document.querySelectorAll('#precision tbody tr').length === 0) out.push('the precision table is empty');
   const first = document.querySelector('#ray .view3d');
-  if (first && first.getBoundingClientRect().top < innerHeight) {
+  const box = first ? first.getBoundingClientRect() : null;
+  // Only a view on screen is drawn (a link to a later section opens scrolled past it).
+  if (first && box.top < innerHeight && box.bottom > 0) {
     const view = first.querySelector('.scene3d');
     if (!view || !view.querySelector(webgl ? '.overlay .label-handle' : '.notice'))
       out.push('the first 3D view has not drawn');

@@ -25,6 +25,30 @@ export type SectionId =
   | 'code'
   | 'cheat';
 
+/** Every section's id, top to bottom (the header's links). */
+export const SECTION_IDS: readonly SectionId[] = [
+  'ray',
+  'plane',
+  'transform',
+  'sphere',
+  'geometric',
+  'precision',
+  'pixels',
+  'code',
+  'cheat',
+];
+
+/**
+ * What the page makes of the hash it was opened with: a section's id is a place on the page
+ * (the default scene, no notice); anything else is read as a scene by the page's own parser.
+ */
+export function openedWith(hash: string): ReturnType<typeof decodeScene> {
+  const id = hash.startsWith('#') ? hash.slice(1) : hash;
+  return (SECTION_IDS as readonly string[]).includes(id)
+    ? { scene: decodeScene('').scene, error: null }
+    : decodeScene(hash);
+}
+
 /** Accessible names of the plain number fields (a vector's fields end in e.g. "O.x"). */
 const NUM_FIELD_NAME: Readonly<Record<NumPath, string>> = {
   'range.tMin': 'tMin',

@@ -23,7 +23,14 @@ import { decodeScene, encodeScene } from '../src/state/url';
 import { allProblems, launchBrowser, openPage, startServer, type Server } from './harness';
 import { pageMismatches } from './expected';
 import { sceneArb } from './arbitraries';
-import { field, sameScene, sceneFromFields, sceneFromUrl, waitForHashChange } from './page';
+import {
+  field,
+  openedWith,
+  sameScene,
+  sceneFromFields,
+  sceneFromUrl,
+  waitForHashChange,
+} from './page';
 
 // A new seed each run, printed below; E2E_SEED=<n> replays one. (Seed 1850611136 found the
 // plane view that drew no handles for a subnormal plane normal: fixed in the view's units.)
@@ -350,7 +357,7 @@ describe(`${FUZZ_RUNS} malformed or hostile links`, () => {
         await page.goto(`${server.url}?fuzz=${i}#${hash}`, { waitUntil: 'domcontentloaded' });
         await page.waitForSelector('#precision input');
         const seen = await page.evaluate(() => location.hash);
-        const d = decodeScene(seen);
+        const d = openedWith(seen);
         const state = await page.evaluate((mark) => {
           const notice = document.querySelector('.intro .notice');
           return {

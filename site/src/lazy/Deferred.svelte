@@ -68,7 +68,7 @@
     --h: 82rem;
   }
   .later-code {
-    --h: 40rem;
+    --h: 74.5rem;
   }
   .later-cheat {
     --h: 245rem;
@@ -93,7 +93,7 @@
       --h: 71rem;
     }
     .later-code {
-      --h: 28rem;
+      --h: 62.5rem;
     }
     .later-cheat {
       --h: 225rem;
@@ -119,7 +119,7 @@
       --h: 72rem;
     }
     .later-code {
-      --h: 25.5rem;
+      --h: 60rem;
     }
     .later-cheat {
       --h: 100rem;
@@ -145,7 +145,7 @@
       --h: 82rem;
     }
     .later-code {
-      --h: 26.5rem;
+      --h: 61rem;
     }
     .later-cheat {
       --h: 89rem;
@@ -171,7 +171,7 @@
       --h: 91rem;
     }
     .later-code {
-      --h: 26.5rem;
+      --h: 61rem;
     }
     .later-cheat {
       --h: 86rem;

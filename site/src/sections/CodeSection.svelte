@@ -198,9 +198,11 @@
       </div>
       <p class="run">{runLine(tab?.id)}</p>
       <!-- svelte-ignore a11y_no_noninteractive_tabindex -->
-      <pre tabindex="0" role="region" aria-label="Source of {file?.path}"><code
-          >{@render render(tokens)}</code
-        ></pre>
+      <pre
+        tabindex="0"
+        role="region"
+        aria-label="Source of {file?.path}"
+        class:waiting={code === ''}><code>{@render render(tokens)}</code></pre>
     </div>
   {/if}
 </section>
@@ -257,6 +259,10 @@
   }
   .copy {
     cursor: pointer;
+  }
+  /* The listing's box is there before its source arrives, so nothing below it moves then. */
+  pre.waiting {
+    min-height: 36rem;
   }
   pre {
     margin: 0;

@@ -1,15 +1,12 @@
 <script lang="ts">
   import Later from '../components/Later.svelte';
-  import { wanted } from '../components/later';
   import { SectionScene } from '../components/sectionScene.svelte';
   import NumberField from '../components/NumberField.svelte';
   import PresetButtons from '../components/PresetButtons.svelte';
-  import {
-    precisionTable,
-    VARIANT_LABEL,
-    CORRECT_ULPS,
-    type Oracle,
-  } from '../derivation/precision';
+  import { precisionTable, VARIANT_LABEL, CORRECT_ULPS } from '../derivation/precision';
+  // The exact BigInt oracle, only needed here: this section loads after the first screen, so it
+  // comes in the same chunk and the table is complete when it first shows.
+  import * as oracle from '../../../vectors/oracle';
   import { plain } from '../derivation/fmt';
   import { precisionScene } from '../state/precision';
   import { NUM_SPECS } from '../state/scene';
@@ -17,18 +14,7 @@
   import { ui } from '../state/ui.svelte';
 
   const view = new SectionScene();
-  let oracle: Oracle | null = $state.raw(null);
-  let oracleError: string | null = $state(null);
 
-  /** The exact BigInt oracle is only needed here: it loads when wanted (components/later.ts). */
-  const loadOracle = (el: Element): void => {
-    wanted(el)
-      .then(() => import('../../../vectors/oracle'))
-      .then(
-        (m) => (oracle = m),
-        (e: unknown) => (oracleError = e instanceof Error ? e.message : String(e)),
-      );
-  };
   const loadPair = () => import('../views/PrecisionPair.svelte');
 
   const ps = $derived(precisionScene(view.scene));
@@ -54,7 +40,6 @@
 
   const summary = $derived.by(() => {
     const bad = rows.filter((r) => r.verdict !== 'correct' && r.verdict !== 'unknown');
-    if (!oracle) return 'Loading the exact oracle…';
     if (rows.length === 0) return 'The direction is zero: there is no scene to measure.';
     return bad.length === 0
       ? `At ${plain(view.scene.precision.distance)} radii every variant is within ${CORRECT_ULPS} ulps of the exact t.`
@@ -62,13 +47,7 @@
   });
 </script>
 
-<section
-  id="precision"
-  class="section"
-  {@attach view.track}
-  {@attach loadOracle}
-  aria-labelledby="precision-title"
->
+<section id="precision" class="section" {@attach view.track} aria-labelledby="precision-title">
   <h2 id="precision-title">6. Precision</h2>
   <div class="prose">
     <p>
@@ -110,7 +89,6 @@
   </div>
   <PresetButtons section="precision" />
   <p class="summary" aria-live={ui.active === 'precision' ? 'polite' : 'off'}>{summary}</p>
-  {#if oracleError}<p role="alert">The exact oracle failed to load: {oracleError}</p>{/if}
   <p class="caption" id="precision-caption">
     Your ray and a sphere of radius {plain(view.scene.sphere.radius)} at {plain(
       view.scene.precision.distance,
@@ -206,9 +184,25 @@
     min-height: 2.25rem;
     accent-color: var(--accent);
   }
+  /* The pair's own box (two squares side by side, controls, captions and note), so the page
+     does not move when it arrives; measured at 320–1440 px wide. */
   .pair-wait {
-    min-height: 24rem;
+    box-sizing: content-box;
+    max-width: 48rem;
+    aspect-ratio: 2 / 1;
+    margin: 0;
+    padding-bottom: 24rem;
     color: var(--muted);
+  }
+  @media (min-width: 480px) {
+    .pair-wait {
+      padding-bottom: 17rem;
+    }
+  }
+  @media (min-width: 700px) {
+    .pair-wait {
+      padding-bottom: 14rem;
+    }
   }
   .table-wrap {
     overflow-x: auto;
