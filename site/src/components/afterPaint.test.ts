@@ -87,6 +87,33 @@ describe('afterPaint', () => {
     expect(frames.length).toBe(0);
   });
 
+  test('a job that throws does not stop the ones queued after it, nor later rounds', async () => {
+    const order: string[] = [];
+    afterPaint(() => {
+      order.push('first');
+      throw new Error('a failing job');
+    });
+    afterPaint(() => order.push('second'));
+    runFrame();
+    // The error surfaces in its own task (as an uncaught error would); the queue goes on.
+    await expect(
+      new Promise((resolve, reject) => {
+        const onError = (e: unknown): void => reject(e as Error);
+        process.once('uncaughtException', onError);
+        setTimeout(() => {
+          process.off('uncaughtException', onError);
+          resolve(undefined);
+        }, 0);
+      }),
+    ).rejects.toThrow('a failing job');
+    await nextTask();
+    expect(order).toEqual(['first', 'second']);
+    afterPaint(() => order.push('later'));
+    runFrame();
+    await nextTask();
+    expect(order).toEqual(['first', 'second', 'later']);
+  });
+
   test('each task is a User Timing measure', async () => {
     performance.clearMeasures(AFTER_PAINT_MEASURE);
     afterPaint(() => undefined);

@@ -57,7 +57,12 @@ function run(): void {
     performance.measure(AFTER_PAINT_MEASURE, { start });
     // The timeline keeps every entry: drop them now and then so a long session stays small.
     if (++measured % 1000 === 0) performance.clearMeasures(AFTER_PAINT_MEASURE);
+    // Here, so a job that throws does not stop the jobs after it.
+    next();
   }
+}
+
+function next(): void {
   // The round goes on in the next task (input that arrived meanwhile is handled first).
   if (queue.size > 0) {
     setTimeout(run, 0);
