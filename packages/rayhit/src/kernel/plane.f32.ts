@@ -66,7 +66,7 @@ export function planeKernelF32(
     const s = planeT(wx, wy, wz, dx, dy, dz, nx, ny, nz, tMin, tMax, 1);
     const t = s.t;
     // |O|² + |t·D|² finite: the hit point O + t·D is finite (a miss has t = NaN and passes).
-    // Otherwise the careful path computes the point and checks it.
+    // Otherwise the same answer, with its point computed and checked.
     if (
       !(
         Math.fround(
@@ -77,8 +77,34 @@ export function planeKernelF32(
       )
     )
       return s;
+    return pointChecked(s, ox, oy, oz, dx, dy, dz);
   }
   return planeCareful(ox, oy, oz, dx, dy, dz, px, py, pz, nx, ny, nz, tMin, tMax);
+}
+/**
+ * The answer s, unless it is a hit whose point O + t·D is not finite: then invalid-input (the
+ * scene leaves the float range; never a hit at infinity), the intermediate values kept.
+ */
+function pointChecked(
+  s: PlaneAnswer,
+  ox: number,
+  oy: number,
+  oz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+): PlaneAnswer {
+  const t = s.t;
+  const qx = Math.fround(ox + Math.fround(t * dx));
+  const qy = Math.fround(oy + Math.fround(t * dy));
+  const qz = Math.fround(oz + Math.fround(t * dz));
+  if (
+    s.code === HIT &&
+    Math.fround(Math.fround(Math.fround(0 * qx) + Math.fround(0 * qy)) + Math.fround(0 * qz)) !== 0
+  ) {
+    return { code: INVALID, t: NaN, denom: s.denom, numer: s.numer, sN: s.sN };
+  }
+  return s;
 }
 /** The kernel's answer written into `out` (with the plane's unit normal, NaN when invalid). */
 export function solvePlaneF32(
@@ -211,19 +237,7 @@ function planeCareful(
     return invalid();
   }
   const s = planeT(vx, vy, vz, ex, ey, ez, mx, my, mz, tMin, tMax, Math.fround(sN * sW));
-  const t = s.t;
-  // The hit's point O + t·D past the float range: no usable hit (invalid-input, never a hit
-  // at infinity); the intermediate values stay.
-  const qx = Math.fround(ox + Math.fround(t * dx));
-  const qy = Math.fround(oy + Math.fround(t * dy));
-  const qz = Math.fround(oz + Math.fround(t * dz));
-  if (
-    s.code === HIT &&
-    Math.fround(Math.fround(Math.fround(0 * qx) + Math.fround(0 * qy)) + Math.fround(0 * qz)) !== 0
-  ) {
-    return { code: INVALID, t: NaN, denom: s.denom, numer: s.numer, sN: s.sN };
-  }
-  return s;
+  return pointChecked(s, ox, oy, oz, dx, dy, dz);
 }
 /** True when a and b are non-zero but a·b falls below the normal range (or to zero). */
 function lossy(a: number, b: number): boolean {

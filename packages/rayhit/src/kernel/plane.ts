@@ -61,10 +61,34 @@ export function planeKernel(
     const s = planeT(wx, wy, wz, dx, dy, dz, nx, ny, nz, tMin, tMax, 1);
     const t = s.t;
     // |O|² + |t·D|² finite: the hit point O + t·D is finite (a miss has t = NaN and passes).
-    // Otherwise the careful path computes the point and checks it.
+    // Otherwise the same answer, with its point computed and checked.
     if (!(ox * ox + oy * oy + oz * oz + t * t * dd > FINITE_MAX)) return s;
+    return pointChecked(s, ox, oy, oz, dx, dy, dz);
   }
   return planeCareful(ox, oy, oz, dx, dy, dz, px, py, pz, nx, ny, nz, tMin, tMax);
+}
+
+/**
+ * The answer s, unless it is a hit whose point O + t·D is not finite: then invalid-input (the
+ * scene leaves the float range; never a hit at infinity), the intermediate values kept.
+ */
+function pointChecked(
+  s: PlaneAnswer,
+  ox: number,
+  oy: number,
+  oz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+): PlaneAnswer {
+  const t = s.t;
+  const qx = ox + t * dx;
+  const qy = oy + t * dy;
+  const qz = oz + t * dz;
+  if (s.code === HIT && 0 * qx + 0 * qy + 0 * qz !== 0) {
+    return { code: INVALID, t: NaN, denom: s.denom, numer: s.numer, sN: s.sN };
+  }
+  return s;
 }
 
 /** The kernel's answer written into `out` (with the plane's unit normal, NaN when invalid). */
@@ -194,16 +218,7 @@ function planeCareful(
     return invalid();
   }
   const s = planeT(vx, vy, vz, ex, ey, ez, mx, my, mz, tMin, tMax, sN * sW);
-  const t = s.t;
-  // The hit's point O + t·D past the float range: no usable hit (invalid-input, never a hit
-  // at infinity); the intermediate values stay.
-  const qx = ox + t * dx;
-  const qy = oy + t * dy;
-  const qz = oz + t * dz;
-  if (s.code === HIT && 0 * qx + 0 * qy + 0 * qz !== 0) {
-    return { code: INVALID, t: NaN, denom: s.denom, numer: s.numer, sN: s.sN };
-  }
-  return s;
+  return pointChecked(s, ox, oy, oz, dx, dy, dz);
 }
 
 /** True when a and b are non-zero but a·b falls below the normal range (or to zero). */
