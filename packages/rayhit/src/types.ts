@@ -5,7 +5,9 @@
  * distance only when |direction| = 1). A range is the closed interval [tMin, tMax], default
  * [0, +∞]. The hit is the smallest root t with tMin ≤ t ≤ tMax. `normal` is the unit geometric
  * normal (the plane's normal, normalised; the sphere's outward normal) and `frontFace` is
- * direction·normal < 0. A miss carries its reason; a hit never has a non-finite t.
+ * direction·normal < 0. A miss carries its reason; a hit never has a non-finite t, point or
+ * normal: a finite t whose point O + t·D is not a finite number is 'invalid-input' (the scene
+ * reaches past the float range; vectors/README.md, "The hit's point").
  */
 
 /** A point or vector. A THREE.Vector3 fits. */
