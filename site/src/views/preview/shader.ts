@@ -85,6 +85,8 @@ float rayhitInfinity() {
 }
 
 // A primary ray (from the eye): the eye's halves of the queries come from the vertex shader.
+// Each query gets O too, so a hit whose point O + tD is not a finite float is invalid-input, as
+// in the library and its CPU fallback.
 RayHit primarySphere(vec3 o, vec3 d, RayhitDir dir, float tMin, float tMax) {
 #if SPHERE_ON == 0
   return rayhitMiss(RAYHIT_NO_REAL_ROOTS); // outside the sphere's region (region.ts)
@@ -93,13 +95,13 @@ RayHit primarySphere(vec3 o, vec3 d, RayhitDir dir, float tMin, float tMax) {
 #elif VARIANT == 1
   return rayhitIntersectSphereTextbook(o, d, uCenter, uRadius, tMin, tMax);
 #else
-  return rayhitSphereSolve(eyeSphere(), dir, d, tMin, tMax);
+  return rayhitSphereSolve(eyeSphere(), dir, o, d, tMin, tMax);
 #endif
 }
 
-RayHit primaryPlane(vec3 d, RayhitDir dir, float tMin, float tMax) {
+RayHit primaryPlane(vec3 o, vec3 d, RayhitDir dir, float tMin, float tMax) {
 #if PLANE_ON == 1
-  return rayhitPlaneSolve(eyePlane(), dir, d, tMin, tMax);
+  return rayhitPlaneSolve(eyePlane(), dir, o, d, tMin, tMax);
 #else
   return rayhitMiss(RAYHIT_PARALLEL);
 #endif
@@ -117,7 +119,7 @@ struct Nearest {
 Nearest traceScene(vec3 o, vec3 d, float tMin, float tMax) {
   RayhitDir dir = rayhitDir(d);
   RayHit s = primarySphere(o, d, dir, tMin, tMax);
-  RayHit p = primaryPlane(d, dir, tMin, tMax);
+  RayHit p = primaryPlane(o, d, dir, tMin, tMax);
   bool useSphere = s.hit && (!p.hit || s.t <= p.t);
   int prim = useSphere ? PRIM_SPHERE : p.hit ? PRIM_PLANE : PRIM_NONE;
   return Nearest(prim, useSphere ? s.t : p.t, useSphere ? s.normal : p.normal,
@@ -136,10 +138,10 @@ bool occluded(vec3 o, float tMin, float tMax) {
   bool bySphere = rayhitIntersectSphereTextbook(o, uLight, uCenter, uRadius, tMin, tMax).hit;
 #else
   bool bySphere =
-      rayhitSphereSolve(rayhitSphereFrom(o, uCenter, uRadius), lightDir(), uLight, tMin, tMax).hit;
+      rayhitSphereSolve(rayhitSphereFrom(o, uCenter, uRadius), lightDir(), o, uLight, tMin, tMax).hit;
 #endif
 #if SHADOW_PLANE == 1
-  return bySphere || rayhitPlaneSolve(rayhitPlaneFrom(o, uPlanePoint, uPlaneNormal), lightDir(),
+  return bySphere || rayhitPlaneSolve(rayhitPlaneFrom(o, uPlanePoint, uPlaneNormal), lightDir(), o,
                                       uLight, tMin, tMax).hit;
 #else
   return bySphere;
