@@ -129,6 +129,7 @@ type Flag =
   | 'unnormalized'
   | 'range-edge'
   | 'point-overflow'
+  | 't-overflow'
   | 'invalid'
   | 'regression';
 
@@ -150,6 +151,7 @@ const FLAG_ORDER: readonly Flag[] = [
   'unnormalized',
   'range-edge',
   'point-overflow',
+  't-overflow',
   'invalid',
   'regression',
 ];
@@ -234,6 +236,7 @@ function expectationBlocks(
   if (an32?.frontFaceEither) flags.add('front-face-either-32');
   if (an32?.anyAcceptable) flags.add('any-acceptable-32');
   if (sol32.overflowHit || an32?.pointEdge) flags.add('point-overflow');
+  if (tLost(sol32) || an32?.tEdge) flags.add('t-overflow');
   for (const [an, sol] of [
     [an64, sol64],
     [an32, sol32],
@@ -242,6 +245,11 @@ function expectationBlocks(
     const edgeAlt = sol.result.hit ? 'invalid-input' : 'hit';
     if (an?.pointEdge && an.alternative?.reason !== edgeAlt) {
       throw new Error('generate: a case at the point-overflow edge has another alternative');
+    }
+    const tAlt =
+      sol.result.hit || 'overflowHit' in sol ? ['behind', 'beyond'] : ['hit', 'invalid-input'];
+    if (an?.tEdge && !tAlt.includes(an.alternative?.reason ?? '')) {
+      throw new Error('generate: a case at the t-overflow edge has another alternative');
     }
   }
   out.tolerance32 = tolJson(an32);
@@ -272,8 +280,13 @@ function finishFlags(
   if (!sol.valid) flags.add('invalid');
   if (an?.rangeEdge) flags.add('range-edge');
   if (sol.overflowHit || an?.pointEdge) flags.add('point-overflow');
+  if (tLost(sol) || an?.tEdge) flags.add('t-overflow');
   return FLAG_ORDER.filter((f) => flags.has(f));
 }
+
+/** A sphere miss because the root the range picked rounds to ±∞ (behind or beyond). */
+const tLost = (sol: SphereSolution | PlaneSolution): boolean =>
+  'chosen' in sol && sol.chosen !== undefined && !sol.result.hit && !sol.overflowHit;
 
 function checkWant(spec: Spec, r: Result): void {
   if (spec.want && spec.want !== r.reason) {
@@ -1265,6 +1278,121 @@ function sphereCases(): Built[] {
     X,
     [F32_MAX, 0, 0],
     2 ** 103,
+  );
+
+  // --- a root whose t itself overflows (issue 2): the one the range picks and rounds to −∞ lies
+  // before every finite t, so behind (as +∞ is beyond); never the other root, which is not the
+  // smallest in range. A tiny |D| = 2^-1020 (2^-124 in float32) makes t = distance·2^1020.
+  const DX = 2 ** -1020;
+  S(
+    {
+      id: 'sphere/t-overflow-entry-behind',
+      comment:
+        'tMin = -Infinity, origin inside near the far wall, |D| = 2^-1020: the entry t0 = -(32 - 2^-7)·2^1020 rounds to -Infinity, behind; the exit t1 = 2^1013 is not the smallest root in range, so no hit',
+      flags: ['extreme-magnitude', 'unnormalized'],
+      want: 'behind',
+    },
+    [16 - 2 ** -7, 0, 0],
+    [DX, 0, 0],
+    [0, 0, 0],
+    16,
+    -Infinity,
+  );
+  S(
+    {
+      id: 'sphere/t-overflow-entry-tmin-finite',
+      comment:
+        'the same scene with tMin = -MAX: the exact entry lies before tMin, so the exit t1 = 2^1013 is the hit (at x = 16)',
+      flags: ['extreme-magnitude', 'unnormalized'],
+      want: 'hit',
+    },
+    [16 - 2 ** -7, 0, 0],
+    [DX, 0, 0],
+    [0, 0, 0],
+    16,
+    -MAX,
+  );
+  S(
+    {
+      id: 'sphere/t-overflow-entry-oblique',
+      comment:
+        'an oblique ray, |D| ~ 2^-1020, tMin = -Infinity: the entry t0 ~ -1.4·2^1024 overflows (behind), the exit is finite',
+      flags: ['extreme-magnitude', 'unnormalized'],
+      want: 'behind',
+    },
+    [8.5, 5.25, -3],
+    [0.75 * DX, 0.5 * DX, -0.25 * DX],
+    [-1.5, 0.5, 2],
+    12.5,
+    -Infinity,
+  );
+  S(
+    {
+      id: 'sphere/t-overflow-both-behind',
+      comment:
+        'tMin = -Infinity, sphere far behind: both roots ~ -2^1025 round to -Infinity, behind',
+      flags: ['extreme-magnitude', 'unnormalized'],
+      want: 'behind',
+    },
+    [40, 0, 0],
+    [DX, 0, 0],
+    [0, 0, 0],
+    8,
+    -Infinity,
+  );
+  S(
+    {
+      id: 'sphere/t-overflow-both-beyond',
+      comment: 'sphere far ahead: the entry t0 = 24·2^1020 rounds to +Infinity, beyond',
+      flags: ['extreme-magnitude', 'unnormalized'],
+      want: 'beyond',
+    },
+    [-32, 0, 0],
+    [DX, 0, 0],
+    [0, 0, 0],
+    8,
+  );
+  S(
+    {
+      id: 'sphere/t-overflow-entry-at-max',
+      comment:
+        'tMin = -Infinity: the exact entry t0 = -MAX is a double, a hit at -MAX (point x = -8); the computed root is inexact and within its tolerance of the overflow, so behind is also accepted',
+      flags: ['extreme-magnitude', 'unnormalized'],
+      want: 'hit',
+    },
+    [8 - 2 ** -49, 0, 0],
+    [DX, 0, 0],
+    [0, 0, 0],
+    8,
+    -Infinity,
+  );
+  S(
+    {
+      id: 'sphere/t-overflow-entry-halfway',
+      comment:
+        'tMin = -Infinity: the exact entry t0 = -(2^1024 - 2^970) is halfway past MAX and rounds to -Infinity, behind; within rounding of the edge, so the hit at -MAX is also accepted',
+      flags: ['extreme-magnitude', 'unnormalized'],
+      want: 'behind',
+    },
+    [8 - 2 ** -50, 0, 0],
+    [DX, 0, 0],
+    [0, 0, 0],
+    8,
+    -Infinity,
+  );
+  S(
+    {
+      id: 'sphere/t-overflow-f32-entry-behind',
+      comment:
+        'float32: |D| = 2^-124, tMin = -Infinity: the entry t0 = -(32 - 2^-7)·2^124 overflows float32 (behind; no hit at the exit); float64 holds it, a hit at t0',
+      flags: ['extreme-magnitude', 'unnormalized'],
+      want: 'hit',
+    },
+    [16 - 2 ** -7, 0, 0],
+    [2 ** -124, 0, 0],
+    [0, 0, 0],
+    16,
+    -Infinity,
   );
 
   // --- regressions: the defects the usual formulas have

@@ -359,7 +359,10 @@ export interface SphereSolution {
   readonly valid: boolean;
   readonly result: Result;
   readonly intermediate?: SphereIntermediate;
-  /** Which root was chosen (for a hit, or for the hit whose point overflows). */
+  /**
+   * Which root the range picked: for a hit, for the hit whose point overflows, and for a root
+   * that rounds to ±∞ (the result is then behind or beyond).
+   */
   readonly chosen?: 't0' | 't1';
   /**
    * The hit the range rule chose when its point O + t·D rounds to ±∞ in the format: the
@@ -609,6 +612,9 @@ function sphereHit(x: SphereExact, root: Root, fmt: Format, detail: Detail): Hit
   };
 }
 
+/** The miss for a chosen root t that rounds to ±∞: behind every finite t, or beyond them. */
+const lostT = (t: number): MissResult => ({ hit: false, reason: t < 0 ? 'behind' : 'beyond' });
+
 const clean = (v: number): number => (v === 0 ? 0 : v);
 const cleanV = (v: V3): V3 => [clean(v[0]), clean(v[1]), clean(v[2])];
 
@@ -624,8 +630,10 @@ export function classifySphere(
   const r0: Root = { s: -1 };
   const r1: Root = { s: 1 };
   const pick = (root: Root, name: 't0' | 't1') => {
-    // A root that rounds to ±∞ is not a hit (never a non-finite t); it lies past any finite t.
-    if (!Number.isFinite(rootValue(xx, root, fmt))) return null;
+    // The root the range picks rounds to ±∞: no hit (never a non-finite t), and not the other
+    // root either (it is not the smallest in range). It lies before or past every finite t.
+    const tv = rootValue(xx, root, fmt);
+    if (!Number.isFinite(tv)) return { result: lostT(tv), chosen: name };
     const hit = sphereHit(xx, root, fmt, detail);
     // A hit whose point is past the format's range is no usable hit: invalid-input.
     if (sphereOverflows(xx, root, fmt)) {
@@ -634,16 +642,8 @@ export function classifySphere(
     }
     return { result: hit, chosen: name };
   };
-  if (rootGe(xx, r0, x.tMin) && rootLe(xx, r0, x.tMax)) {
-    const h = pick(r0, 't0');
-    if (h) return h;
-    return { result: { hit: false, reason: 'beyond' } };
-  }
-  if (rootGe(xx, r1, x.tMin) && rootLe(xx, r1, x.tMax)) {
-    const h = pick(r1, 't1');
-    if (h) return h;
-    return { result: { hit: false, reason: 'beyond' } };
-  }
+  if (rootGe(xx, r0, x.tMin) && rootLe(xx, r0, x.tMax)) return pick(r0, 't0');
+  if (rootGe(xx, r1, x.tMin) && rootLe(xx, r1, x.tMax)) return pick(r1, 't1');
   if (!rootGe(xx, r1, x.tMin)) return { result: { hit: false, reason: 'behind' } };
   return { result: { hit: false, reason: 'beyond' } };
 }
@@ -1050,6 +1050,12 @@ export interface Analysis {
    * computed exactly): whether it overflows is rounding, so the hit and invalid-input both pass
    */
   readonly pointEdge: boolean;
+  /**
+   * sphere: the chosen root lies within its t tolerance of the format's overflow threshold (and
+   * is not computed exactly): whether t rounds to ±∞ (behind / beyond) or stays finite (a hit
+   * near ±max) is rounding, so both pass
+   */
+  readonly tEdge: boolean;
 }
 
 /**
@@ -1076,6 +1082,38 @@ function pointEdge(
   if (!pointReaches(p, lo) || pointReaches(p, add(T, tol))) return false;
   const tD = src.direction.map((d) => mul(dy(t), dy(d)));
   return !(tExact() && allRepresentable(tD, fmt));
+}
+
+/** sign(root − K) exactly, for the root (−b' + s√disc)/a (a > 0) and an exact K. */
+function rootCmp(x: SphereExact, root: Root, K: Dy): -1 | 0 | 1 {
+  return signSqrtExpr(sub(neg(x.halfB), mul(K, x.a)), dyInt(root.s), x.disc);
+}
+
+/** Whether |root| lies within tol of the format's overflow threshold T (where t rounds to ±∞). */
+function rootNearOverflow(x: SphereExact, root: Root, tol: number, fmt: Format): boolean {
+  const tv = rootValue(x, root, fmt);
+  // Far below the threshold (the quick test in doubles, with a factor-2 margin): nothing to ask.
+  if (Math.abs(tv) + 2 * tol < 2 ** fmt.emax) return false;
+  const T = overflowThreshold(fmt);
+  const d = dy(Math.min(tol, Number.MAX_VALUE));
+  const lo = cmp(T, d) > 0 ? sub(T, d) : ZERO;
+  const hi = add(T, d);
+  const up = rootCmp(x, root, lo) >= 0 && rootCmp(x, root, hi) <= 0;
+  return up || (rootCmp(x, root, neg(lo)) <= 0 && rootCmp(x, root, neg(hi)) >= 0);
+}
+
+/**
+ * The other answer at the edge where the chosen root's t overflows: for a finite t (a hit, or
+ * invalid-input for its point) the miss an overflowing t gives; for that miss, the hit at ±max
+ * (invalid-input if its point rounds to ±∞).
+ */
+function tEdgeAlternative(sol: SphereSolution, x: SphereExact, root: Root): Result {
+  const hit = sol.result.hit ? sol.result : sol.overflowHit;
+  if (hit) return lostT(hit.t);
+  const fmt = sol.fmt;
+  if (sphereOverflows(x, root, fmt)) return INVALID;
+  const t = sol.result.reason === 'behind' ? -formatMax(fmt) : formatMax(fmt);
+  return { ...sphereHit(x, root, fmt, sol.detail ?? 'full'), t };
 }
 
 /** The other answer at the overflow edge: invalid-input for a hit, the hit for invalid-input. */
@@ -1139,17 +1177,18 @@ export function analyzeSphere(sol: SphereSolution): Analysis | null {
   }
   if (alternative && sameResult(alternative, sol.result)) alternative = undefined;
   const hit = sol.result.hit ? sol.result : sol.overflowHit;
+  const chosen: Root = { s: sol.chosen === 't0' ? -1 : 1 };
+  let exact: boolean | undefined;
+  const exactOnce = () =>
+    (exact ??= (exactChain ?? sphereExactChain(x, fmt)) || sphereScaledExactChain(x, fmt));
   const edge =
     hit !== undefined &&
-    pointEdge(
-      sphereExactPoint(x, { s: sol.chosen === 't0' ? -1 : 1 }),
-      hit.t,
-      x.src,
-      tolerance.point,
-      fmt,
-      () => (exactChain ?? sphereExactChain(x, fmt)) || sphereScaledExactChain(x, fmt),
-    );
+    pointEdge(sphereExactPoint(x, chosen), hit.t, x.src, tolerance.point, fmt, exactOnce);
   if (edge && !alternative) alternative = pointEdgeAlternative(sol);
+  // The chosen root at the top of the range of t: finite or ±∞ is rounding, unless exact.
+  const tEdge =
+    sol.chosen !== undefined && rootNearOverflow(x, chosen, tolerance.t, fmt) && !exactOnce();
+  if (tEdge && !alternative) alternative = tEdgeAlternative(sol, x, chosen);
   // A grazing hit (expected or alternative) has D·N near 0: its frontFace is rounding.
   const frontFaceEither = (ffNear && !exactChain) || (band && alternative?.hit === true);
   return {
@@ -1161,6 +1200,7 @@ export function analyzeSphere(sol: SphereSolution): Analysis | null {
     ...(alternative ? { alternative } : {}),
     frontFaceEither,
     pointEdge: edge,
+    tEdge,
   };
 }
 
@@ -1216,5 +1256,6 @@ export function analyzePlane(sol: PlaneSolution): Analysis | null {
     ...(alternative ? { alternative } : {}),
     frontFaceEither,
     pointEdge: edge,
+    tEdge: false,
   };
 }

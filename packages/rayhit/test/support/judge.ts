@@ -67,7 +67,7 @@ function verdict(
   const ref = 'kappa' in sol && sol.kappa !== undefined ? sol.scale! + tExact * dl : sol.scale!;
   const refUlp = ulp(ref, sol.fmt);
   if (got.reason !== exp.reason) {
-    if (a.band || a.rangeEdge || a.anyAcceptable || a.pointEdge)
+    if (a.band || a.rangeEdge || a.anyAcceptable || a.pointEdge || a.tEdge)
       return { ...OK_MISS, banded: true };
     return { ...OK_MISS, why: `reason ${got.reason}, oracle ${exp.reason}` };
   }
