@@ -243,9 +243,12 @@ static inline rh_result rh_intersect_ray_sphere(rh_ray ray, rh_sphere sphere, do
     t0 = (eL != eD) ? ldexp(u0, eL - eD) : u0;
     t1 = (eL != eD) ? ldexp(u1, eL - eD) : u1;
 
-    if (isfinite(t0) && t0 >= t_min && t0 <= t_max) { t = t0; side = -1; }
-    else if (isfinite(t1) && t1 >= t_min && t1 <= t_max) { t = t1; side = 1; }
+    /* the smallest root in range; if its t overflows it lies before (behind) or past (beyond)
+     * every finite t, and the other root is not tried: it is not the smallest in range */
+    if (t0 >= t_min && t0 <= t_max) { t = t0; side = -1; }
+    else if (t1 >= t_min && t1 <= t_max) { t = t1; side = 1; }
     else return rh__miss(t1 < t_min ? RH_BEHIND : RH_BEYOND);
+    if (!isfinite(t)) return rh__miss(t < 0.0 ? RH_BEHIND : RH_BEYOND);
 
     t += 0.0; /* −0 → +0 */
     res.hit = 1;
@@ -403,9 +406,10 @@ static inline rh_result_f rh_intersect_ray_sphere_f(rh_ray_f ray, rh_sphere_f sp
     t0 = (eL != eD) ? ldexpf(u0, eL - eD) : u0;
     t1 = (eL != eD) ? ldexpf(u1, eL - eD) : u1;
 
-    if (isfinite(t0) && t0 >= t_min && t0 <= t_max) { t = t0; side = -1; }
-    else if (isfinite(t1) && t1 >= t_min && t1 <= t_max) { t = t1; side = 1; }
+    if (t0 >= t_min && t0 <= t_max) { t = t0; side = -1; }
+    else if (t1 >= t_min && t1 <= t_max) { t = t1; side = 1; }
     else return rh__missf(t1 < t_min ? RH_BEHIND : RH_BEYOND);
+    if (!isfinite(t)) return rh__missf(t < 0.0f ? RH_BEHIND : RH_BEYOND);
 
     t += 0.0f;
     res.hit = 1;

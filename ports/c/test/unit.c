@@ -1,4 +1,5 @@
 /* Unit tests of rayhit.h: one test per row of the contract's case table, in double and float. */
+#include <float.h>
 #include <stdio.h>
 #include <math.h>
 #include "../rayhit.h"
@@ -148,6 +149,27 @@ static void sphere_cases(void)
                        1e-9, inf, RH_BEHIND);
     expect_sphere_hit("sphere: a negative range finds the roots behind", ray(v(0, 0, 5), v(0, 0, 1)), unit, -inf, 0,
                       -6, v(0, 0, -1), v(0, 0, -1), 1, 0);
+
+    /* a root whose t overflows: before every finite t is behind, past them beyond; the other root is
+     * never used in its place (|D| = 2^-1020, so t = distance · 2^1020; float cannot hold the ray) */
+    {
+        rh_ray in = ray(v(16 - 0x1p-7, 0, 0), v(0x1p-1020, 0, 0));
+        rh_result_f af;
+        a = rh_intersect_ray_sphere(in, sphere(v(0, 0, 0), 16), -inf, inf);
+        check(!a.hit && a.reason == RH_BEHIND, "sphere: tMin = -inf, the entry t0 ~ -2^1025 overflows: behind, not the exit");
+        a = rh_intersect_ray_sphere(in, sphere(v(0, 0, 0), 16), -DBL_MAX, inf);
+        check(a.hit && a.t == 0x1p1013 && a.point.x == 16 && a.normal.x == 1,
+              "sphere: the same with tMin = -MAX: the entry is before tMin, the exit t1 = 2^1013 hits");
+        a = rh_intersect_ray_sphere(ray(v(40, 0, 0), v(0x1p-1020, 0, 0)), sphere(v(0, 0, 0), 8), -inf, inf);
+        check(!a.hit && a.reason == RH_BEHIND, "sphere: tMin = -inf, both roots overflow to -inf: behind");
+        a = rh_intersect_ray_sphere(ray(v(-32, 0, 0), v(0x1p-1020, 0, 0)), sphere(v(0, 0, 0), 8), 0, inf);
+        check(!a.hit && a.reason == RH_BEYOND, "sphere: both roots overflow to +inf: beyond");
+        af = rh_intersect_ray_sphere_f(rayf(ray(v(16 - 0x1p-7, 0, 0), v(0x1p-124, 0, 0))),
+                                       spheref(sphere(v(0, 0, 0), 16)), -INFINITY, INFINITY);
+        check(!af.hit && af.reason == RH_BEHIND, "sphere float: the entry -(32 - 2^-7)·2^124 overflows: behind");
+        a = rh_intersect_ray_sphere(ray(v(16 - 0x1p-7, 0, 0), v(0x1p-124, 0, 0)), sphere(v(0, 0, 0), 16), -inf, inf);
+        check(a.hit && a.t == -(32 - 0x1p-7) * 0x1p124, "sphere: double holds the same entry, a hit at t0");
+    }
 
     /* precision: a sphere of radius 1 at 1e8, where b² − 4ac has cancelled to noise */
     a = rh_intersect_ray_sphere(ray(v(0, 0, 0), v(0.9e-8, 0, 1)), sphere(v(0, 0, 1e8), 1), 0, inf);
