@@ -13,7 +13,8 @@ use crate::{Float, Intersection, Range, Ray, Reason, Sphere};
 ///
 /// Returns the hit (`t`, `point`, the outward unit normal, `front_face = D·normal < 0`,
 /// so `false` from inside) or why not: `NoRealRoots` (Δ' < 0), `Behind` (both roots
-/// < t_min), `Beyond` (no root in range, some ≥ t_min), `InvalidInput` (non-finite numbers,
+/// < t_min, or the root the range picks has a t that rounds to −∞), `Beyond` (no root in
+/// range, some ≥ t_min, or the picked root's t rounds to +∞), `InvalidInput` (non-finite numbers,
 /// zero direction, radius ≤ 0, bad range, or a hit whose point O + t·D is not finite). A tangent ray hits at its double root. Inputs far
 /// from 1 (1e-150 to 1e150 in `f64`, and beyond) are handled by exact power-of-two
 /// rescaling, which changes no rounding.
@@ -90,15 +91,26 @@ pub fn intersect_ray_sphere<F: Float>(
     let shift = e_s - e_d;
     let (t0_user, t1_user) = (t0.scale2(shift), t1.scale2(shift));
     // The root's offset from the closest approach is ∓√Δ'/a: entering for t0, leaving for t1.
-    let (offset, t) = if range.contains(t0_user) {
+    // A root is compared as it is, ±∞ included (`Range::contains` would skip it and try the
+    // other root, which is then not the smallest in range).
+    let within = |t: F| range.t_min <= t && t <= range.t_max;
+    let (offset, t) = if within(t0_user) {
         (-root_m / a, t0_user)
-    } else if range.contains(t1_user) {
+    } else if within(t1_user) {
         (root_m / a, t1_user)
     } else if t1_user < range.t_min {
         return Intersection::Miss(Reason::Behind);
     } else {
         return Intersection::Miss(Reason::Beyond);
     };
+    if !t.is_finite() {
+        // The chosen root's t overflows: it lies before (behind) or past (beyond) every finite t.
+        return Intersection::Miss(if t < F::ZERO {
+            Reason::Behind
+        } else {
+            Reason::Beyond
+        });
+    }
     let t = t + F::ZERO; // −0 → +0
     let point = ray.at(t);
     if !point.is_finite() {

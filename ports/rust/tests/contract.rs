@@ -526,6 +526,48 @@ fn sphere_tiny_and_far_in_f64_neither_underflows_to_a_hit_nor_to_a_miss() {
     assert_eq!(miss(r), Reason::NoRealRoots);
 }
 
+#[test]
+fn sphere_root_whose_t_overflows_is_behind_or_beyond_never_the_other_root() {
+    // |D| = 2^-1020: t = distance · 2^1020. The entry t0 ≈ −2^1025 rounds to −∞: behind every
+    // finite t; the exit t1 = 2^1013 is not the smallest root in [−∞, ∞], so it is no hit.
+    let d = [2f64.powi(-1020), 0., 0.];
+    let inside = [16. - 2f64.powi(-7), 0., 0.];
+    let s = sphere([0., 0., 0.], 16.);
+    let r = intersect_ray_sphere(
+        ray::<f64>(inside, d),
+        s,
+        range(f64::NEG_INFINITY, f64::INFINITY),
+    );
+    assert_eq!(miss(r), Reason::Behind);
+    // With tMin = −MAX the exact entry lies before tMin, and the exit is the hit.
+    let r = intersect_ray_sphere(ray::<f64>(inside, d), s, range(-f64::MAX, f64::INFINITY));
+    let (t, point, normal, _) = hit(r);
+    assert_eq!((t, point.x, normal.x), (2f64.powi(1013), 16., 1.));
+    // Both roots at −∞: behind; both at +∞: beyond.
+    let far_behind = ray::<f64>([40., 0., 0.], d);
+    let r8 = sphere([0., 0., 0.], 8.);
+    let all_t = range(f64::NEG_INFINITY, f64::INFINITY);
+    assert_eq!(
+        miss(intersect_ray_sphere(far_behind, r8, all_t)),
+        Reason::Behind
+    );
+    let far_ahead = ray::<f64>([-32., 0., 0.], d);
+    assert_eq!(
+        miss(intersect_ray_sphere(far_ahead, r8, all())),
+        Reason::Beyond
+    );
+    // f32 at |D| = 2^-124: the entry −(32 − 2^-7)·2^124 overflows f32, behind (f64 holds it).
+    let d32 = [2f64.powi(-124), 0., 0.];
+    let r = intersect_ray_sphere(
+        ray::<f32>(inside, d32),
+        sphere([0., 0., 0.], 16.),
+        range(f64::NEG_INFINITY, f64::INFINITY),
+    );
+    assert_eq!(miss(r), Reason::Behind);
+    let r = intersect_ray_sphere(ray::<f64>(inside, d32), s, all_t);
+    assert_eq!(hit(r).0, -(32. - 2f64.powi(-7)) * 2f64.powi(124));
+}
+
 // ---- API ----------------------------------------------------------------------------------
 
 #[test]
