@@ -132,6 +132,19 @@ def test_sphere_origin_on_the_surface_hits_at_zero_or_the_far_root_with_positive
     assert intersect_ray_sphere((0, 0, 1), (0, 0, 1), UNIT, 1, t_min=1e-9) == Miss(Reason.BEHIND)
 
 
+def test_sphere_root_whose_t_overflows_is_behind_or_beyond_never_the_other_root() -> None:
+    # |D| = 2^-1020: t = distance · 2^1020; the entry t0 ~ -2^1025 rounds to -inf (behind every
+    # finite t), and the exit t1 = 2^1013 is not the smallest root in [-inf, inf]
+    d = (2.0**-1020, 0, 0)
+    inside = (16 - 2.0**-7, 0, 0)
+    assert intersect_ray_sphere(inside, d, UNIT, 16, t_min=-INF) == Miss(Reason.BEHIND)
+    # with t_min = -MAX the exact entry lies before t_min: the exit is the hit
+    h = hit(intersect_ray_sphere(inside, d, UNIT, 16, t_min=-1.7976931348623157e308))
+    assert (h.t, h.point, h.normal) == (2.0**1013, (16, 0, 0), (1, 0, 0))
+    assert intersect_ray_sphere((40, 0, 0), d, UNIT, 8, t_min=-INF) == Miss(Reason.BEHIND)
+    assert intersect_ray_sphere((-32, 0, 0), d, UNIT, 8) == Miss(Reason.BEYOND)
+
+
 def test_sphere_small_and_far_keeps_its_hits_where_the_textbook_formula_loses_them() -> None:
     h = hit(intersect_ray_sphere((0, 0, 0), (0.9e-8, 0, 1), (0, 0, 1e8), 1))
     assert abs(h.t - (1e8 - math.sqrt(1 - 0.81) / math.sqrt(1 + 0.81e-16))) <= 1e-6

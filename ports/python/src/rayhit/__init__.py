@@ -328,12 +328,16 @@ def intersect_ray_sphere(
     t0 = _ldexp(u0, e_l - e_d) if e_l != e_d else u0
     t1 = _ldexp(u1, e_l - e_d) if e_l != e_d else u1
 
-    if math.isfinite(t0) and lo <= t0 <= hi:
+    # the smallest root in range, ±inf included: one whose t overflows lies before (behind) or past
+    # (beyond) every finite t, and the other root is not tried (it is not the smallest in range)
+    if lo <= t0 <= hi:
         t, side = t0, -1.0
-    elif math.isfinite(t1) and lo <= t1 <= hi:
+    elif lo <= t1 <= hi:
         t, side = t1, 1.0
     else:
         return Miss(Reason.BEHIND if t1 < lo else Reason.BEYOND)
+    if not math.isfinite(t):
+        return Miss(Reason.BEHIND if t < 0.0 else Reason.BEYOND)
     t += 0.0  # −0 → +0
     # the outward normal (L + tD)/r = (f ± (√disc/a)·D)/r: from the accurate offset f, not from
     # L + tD, which cancels to nothing for a sphere far smaller than its distance

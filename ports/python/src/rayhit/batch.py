@@ -144,19 +144,28 @@ def intersect_sphere_batch(
         u0, u1 = np.minimum(u0, u1), np.maximum(u0, u1)
         t0 = np.ldexp(u0, e_l - e_d)
         t1 = np.ldexp(u1, e_l - e_d)
-        in0 = np.isfinite(t0) & (t0 >= lo) & (t0 <= hi)
-        in1 = ~in0 & np.isfinite(t1) & (t1 >= lo) & (t1 <= hi)
+        in0 = (t0 >= lo) & (t0 <= hi)
+        in1 = ~in0 & (t1 >= lo) & (t1 <= hi)
         t = np.where(in0, t0, t1) + 0.0
         point = o + t[:, None] * d0
-        hit = roots & (in0 | in1)
+        # the chosen root's t overflows: behind (-inf) or beyond (+inf), never the other root
+        lost = roots & (in0 | in1) & ~np.isfinite(t)
+        hit = roots & (in0 | in1) & ~lost
         overflow = hit & ~np.isfinite(point).all(axis=1)  # a hit past 1.8e308: beyond the supported range
         h = np.where(in0, -1.0, 1.0) * sqrt_disc_s / a
         normal = (f + h[:, None] * d) / rs[:, None]
         front = _dot(d, normal) < 0.0
 
     reason = np.select(
-        [~valid | overflow, ~roots, hit, t1 < lo],
-        [Reason.INVALID_INPUT, Reason.NO_REAL_ROOTS, Reason.HIT, Reason.BEHIND],
+        [~valid | overflow, ~roots, hit, lost & (t < 0.0), lost, t1 < lo],
+        [
+            Reason.INVALID_INPUT,
+            Reason.NO_REAL_ROOTS,
+            Reason.HIT,
+            Reason.BEHIND,
+            Reason.BEYOND,
+            Reason.BEHIND,
+        ],
         Reason.BEYOND,
     ).astype(np.uint8)
     return _result(reason, t, point, normal, front)
