@@ -1,72 +1,6 @@
 // The preview's additions to the shared browser harness (harness.ts): reading a preview's or
-// the precision pair's probe (a read-only handle kept on its DOM element), and a page of only
-// the preview section and the precision pair (e2e/preview-fixture), built with the site's own
-// Vite config and CSP, for when the full page does not carry the pair.
-import { createServer } from 'node:http';
-import { existsSync, readFileSync, statSync } from 'node:fs';
-import { extname, join, normalize, sep } from 'node:path';
-import { fileURLToPath } from 'node:url';
+// the precision pair's probe (a read-only handle kept on its DOM element).
 import type { Page } from 'playwright-core';
-import type { Server } from './harness';
-
-export const SITE = fileURLToPath(new URL('..', import.meta.url));
-export const FIXTURE = join(SITE, 'e2e', 'preview-fixture');
-
-/** Builds the fixture page into e2e/preview-fixture/dist and returns that directory. */
-export async function buildFixture(): Promise<string> {
-  const { build } = await import('vite');
-  const outDir = join(FIXTURE, 'dist');
-  await build({
-    configFile: join(SITE, 'vite.config.ts'),
-    root: FIXTURE,
-    logLevel: 'warn',
-    build: { outDir, emptyOutDir: true },
-  });
-  return outDir;
-}
-
-const MIME: Record<string, string> = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.css': 'text/css; charset=utf-8',
-  '.woff2': 'font/woff2',
-  '.woff': 'font/woff',
-  '.ttf': 'font/ttf',
-  '.svg': 'image/svg+xml',
-};
-
-/** Serves a directory on 127.0.0.1 (a free port), shaped like the harness's Server. */
-export async function serveDir(dir: string): Promise<Server> {
-  const root = normalize(dir + sep);
-  const server = createServer((req, res) => {
-    let path: string;
-    try {
-      path = decodeURIComponent((req.url ?? '/').split(/[?#]/, 1)[0] ?? '/');
-    } catch {
-      res.writeHead(400).end('Bad request');
-      return;
-    }
-    const file = normalize(join(root, path.endsWith('/') ? path + 'index.html' : path));
-    if (!file.startsWith(root) || !existsSync(file) || !statSync(file).isFile()) {
-      res.writeHead(404).end('Not found');
-      return;
-    }
-    res.writeHead(200, {
-      'Content-Type': MIME[extname(file)] ?? 'application/octet-stream',
-      'Cache-Control': 'no-cache',
-    });
-    res.end(readFileSync(file));
-  });
-  await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
-  const addr = server.address();
-  const port = typeof addr === 'object' && addr ? addr.port : 0;
-  const origin = `http://127.0.0.1:${port}`;
-  return {
-    origin,
-    url: `${origin}/`,
-    close: () => new Promise<void>((resolve) => server.close(() => resolve())),
-  };
-}
 
 /**
  * Waits until the n-th preview on the page has drawn an image on `path` ('gpu' | 'cpu'). The
@@ -95,8 +29,16 @@ export async function waitForPreview(
   );
 }
 
-/** Waits until the precision pair has measured its first pair of images. */
+/**
+ * Waits until the precision pair has measured its first pair of images. Its section loads when
+ * the reader comes near it, so the pair (or, before it exists, #precision) is scrolled into view
+ * first, as a reader would.
+ */
 export async function waitForPair(page: Page, timeout = 60_000): Promise<void> {
+  await page.evaluate(() => {
+    const el = document.querySelector('[data-probe="precision-pair"]');
+    (el ?? document.querySelector('#precision'))?.scrollIntoView({ block: 'center' });
+  });
   await page.waitForFunction(
     () => {
       const el = document.querySelector('[data-probe="precision-pair"]') as

@@ -28,14 +28,12 @@ import {
   type Opened,
   type Server,
 } from './harness';
-import { buildFixture, serveDir, waitForPair, waitForPreview, NAME_SHIM } from './preview-harness';
+import { waitForPair, waitForPreview, NAME_SHIM } from './preview-harness';
 import { decodeScene, encodeScene } from '../src/state/url';
 import { applySet, DEFAULT_SCENE, type Scene } from '../src/state/scene';
 
 let browser: Browser;
 let site: Server;
-let pairServer: Server;
-let pairOnSite = false;
 const opened: Opened[] = [];
 
 const PREVIEW = '#pixels [data-probe="preview"]';
@@ -102,22 +100,10 @@ async function gpuVsCpu(page: Page): Promise<Agreement> {
 beforeAll(async () => {
   browser = await launchBrowser();
   site = await startServer();
-  // The pair is tested where the page carries it; otherwise on the fixture page (same sources,
-  // same CSP), said loudly so that it is not mistaken for a test of the full page.
-  const probe = await openPage(browser, site, { ready: false });
-  await probe.page.waitForSelector(PREVIEW, { timeout: 60_000 });
-  pairOnSite = (await probe.page.locator('[data-probe="precision-pair"]').count()) > 0;
-  await probe.close();
-  if (pairOnSite) pairServer = site;
-  else {
-    console.warn('precision pair: not on the built page; testing it on e2e/preview-fixture');
-    pairServer = await serveDir(await buildFixture());
-  }
 });
 
 afterAll(async () => {
   for (const o of opened) await o.close().catch(() => {});
-  if (pairServer && pairServer !== site) await pairServer.close();
   await site?.close();
   await browser?.close();
 });
@@ -376,7 +362,7 @@ async function checkPicked(
 
 describe('the precision pair', () => {
   it('at 4096 radii the textbook image is mostly wrong and the RTG image is not', async () => {
-    const { page, problems } = await open({}, pairServer);
+    const { page, problems } = await open({});
     await waitForPair(page);
     const c = await pairAt(page, 4096);
     const tb = c.textbook.wrong / c.textbook.total;
@@ -413,8 +399,8 @@ describe('the precision pair', () => {
   });
 
   it('the GPU images equal the library’s float32 emulation pixel for pixel', async () => {
-    const gpu = await open({}, pairServer);
-    const cpu = await open({ webgl: false }, pairServer);
+    const gpu = await open({});
+    const cpu = await open({ webgl: false });
     await waitForPair(gpu.page);
     await waitForPair(cpu.page);
     expect(await gpu.page.locator('[data-kind="precision-pair"]').getAttribute('data-path')).toBe(
@@ -684,16 +670,15 @@ describe('as a reader sees it', () => {
       await page
         .locator('#pixels')
         .screenshot({ path: `test-results/preview-${viewport.width}.png` });
-      const pair = pairOnSite ? page : (await open({ viewport }, pairServer)).page;
-      await waitForPair(pair);
-      await pair
+      await waitForPair(page);
+      await page
         .locator('[data-kind="precision-pair"]')
         .screenshot({ path: `test-results/precision-pair-${viewport.width}.png` });
       const axe = await new AxeBuilder({ page }).include('#pixels').analyze();
       expect(
         axe.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`),
       ).toEqual([]);
-      const axePair = await new AxeBuilder({ page: pair })
+      const axePair = await new AxeBuilder({ page })
         .include('[data-kind="precision-pair"]')
         .analyze();
       expect(axePair.violations.map((v) => v.id)).toEqual([]);
