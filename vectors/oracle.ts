@@ -1156,7 +1156,21 @@ export function analyzeSphere(sol: SphereSolution): Analysis | null {
   const roots: number[] = [];
   if (sign(x.disc) >= 0) roots.push(sol.intermediate!.t0!, sol.intermediate!.t1!);
   else if (nearBand) roots.push(roundQuot(neg(x.halfB), x.a));
-  const edges = shiftedRanges(x.tMin, x.tMax, roots, tolerance.t);
+  // A root that rounds to ±∞ may still lie within the tolerance of a bound near ±max: decided
+  // exactly, and then it counts as on that bound.
+  const tolDy = dy(Math.min(tolerance.t, Number.MAX_VALUE));
+  const near = roots.map((t, i) => {
+    if (Number.isFinite(t) || sign(x.disc) < 0) return t;
+    const root: Root = { s: i === 0 ? -1 : 1 };
+    const bound = [x.tMin, x.tMax].find(
+      (m) =>
+        Number.isFinite(m) &&
+        rootCmp(x, root, sub(dy(m), tolDy)) >= 0 &&
+        rootCmp(x, root, add(dy(m), tolDy)) <= 0,
+    );
+    return bound ?? t;
+  });
+  const edges = shiftedRanges(x.tMin, x.tMax, near, tolerance.t);
   const ffNear = sol.result.hit && Math.sqrt(rho) <= 2 * tolerance.normal;
   // The exact-chain test is costly: only run it when some rounding question arose.
   const exactChain = nearBand || edges.length > 0 || ffNear ? sphereExactChain(x, fmt) : undefined;

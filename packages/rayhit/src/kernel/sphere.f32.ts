@@ -254,23 +254,16 @@ function sphereCareful(
   if (!(a <= HI2 && a >= LO2 && m <= HI2 && m >= LO2 && rs > 0)) {
     return invalid(); // beyond what this precision can represent even after rescaling
   }
+  // st overflows when both scalings are extreme (|D| near 2^-1020 beside |L| near 2^40): then
+  // they are applied one at a time. Both magnify t, so an intermediate overflows only if t does,
+  // and a root 0 stays 0 (0·∞ would be NaN).
+  const wide = st === Infinity;
   // L itself as the origin and the centre at 0: the same L bits (kx − 0 = kx), and an origin
   // that is small, so the scaled problem takes the fast path however large O is.
-  const s = sphereKernelF32(
-    kx,
-    ky,
-    kz,
-    ex,
-    ey,
-    ez,
-    0,
-    0,
-    0,
-    rs,
-    Math.fround(tMin / st),
-    Math.fround(tMax / st),
-  );
-  const t = Math.fround(s.t * st);
+  const lo = wide ? Math.fround(Math.fround(tMin * sL) / sD) : Math.fround(tMin / st);
+  const hi = wide ? Math.fround(Math.fround(tMax * sL) / sD) : Math.fround(tMax / st);
+  const s = sphereKernelF32(kx, ky, kz, ex, ey, ez, 0, 0, 0, rs, lo, hi);
+  const t = wide ? Math.fround(Math.fround(s.t * sD) / sL) : Math.fround(s.t * st);
   // |t| overflows: no representable hit
   const lost = s.code === HIT && Math.fround(t - t) !== 0;
   // The hit's point O + t·D past the float range (O or C near its top): no usable hit.
@@ -293,8 +286,8 @@ function sphereCareful(
     halfB: s.halfB,
     c: s.c,
     disc: s.disc,
-    t0: Math.fround(s.t0 * st),
-    t1: Math.fround(s.t1 * st),
+    t0: wide ? Math.fround(Math.fround(s.t0 * sD) / sL) : Math.fround(s.t0 * st),
+    t1: wide ? Math.fround(Math.fround(s.t1 * sD) / sL) : Math.fround(s.t1 * st),
     sD,
     sL,
   };
