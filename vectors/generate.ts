@@ -1395,6 +1395,20 @@ function sphereCases(): Built[] {
     -Infinity,
   );
 
+  S(
+    {
+      id: 'sphere/t-overflow-f32-scalings-both-extreme',
+      comment:
+        'float32: |L| = 2^64 beside |D| = 2^-70, origin 2^40 inside the wall: the exit t1 = 2^110 is a finite hit although 2^64·2^70 overflows float32 (scale in steps); the entry -(2^65 - 2^40)·2^70 is before tMin = 0',
+      flags: ['extreme-magnitude', 'unnormalized'],
+      want: 'hit',
+    },
+    [2 ** 64 - 2 ** 40, 0, 0],
+    [2 ** -70, 0, 0],
+    [0, 0, 0],
+    2 ** 64,
+  );
+
   // --- regressions: the defects the usual formulas have
   S(
     {

@@ -235,11 +235,26 @@ struct RayhitSphereInput {
   vec3 d; // D, scaled
   float r; // radius, scaled like L
   float back; // t = ts · back for a root ts of the scaled problem: 2^eL · 2^-eD
+  float unscale; // its factors 2^eL and 2^-eD, for where back itself overflows
+  float s;
 };
 
 RayhitSphereInput rayhitSphereInput(RayhitSphereFrom f, RayhitDir dir, float tMin, float tMax) {
   return RayhitSphereInput(f.valid && dir.valid && rayhitRangeValid(tMin, tMax), f.l, dir.d, f.r,
-                           f.unscale * dir.s);
+                           f.unscale * dir.s, f.unscale, dir.s);
+}
+
+// A root of the scaled problem in the caller's units, ts · 2^eL · 2^-eD. Where 2^eL · 2^-eD
+// overflows (|L| ~ 2^64 beside |D| ~ 2^-70) the factors are applied one at a time, smaller
+// first for |ts| ≥ 1 and larger first below, so no intermediate overflows where t is finite
+// (the exit just inside the wall at 2^110 was ∞, read as beyond); ts = 0 stays 0 (not 0 · ∞).
+float rayhitSphereUnscale(RayhitSphereInput s, float ts) {
+  float lo = min(s.unscale, s.s);
+  float hi = max(s.unscale, s.s);
+  bool big = abs(ts) >= 1.0;
+  return ts == 0.0                ? 0.0
+         : rayhitIsFinite(s.back) ? ts * s.back
+                                  : (ts * (big ? lo : hi)) * (big ? hi : lo);
 }
 
 // The smallest root of the ordered scaled roots in [tMin, tMax], or why there is none; the
@@ -248,9 +263,8 @@ RayhitSphereInput rayhitSphereInput(RayhitSphereFrom f, RayhitDir dir, float tMi
 // range when unscaled is no representable hit.
 RayHit rayhitSphereChoose(RayhitSphereInput s, bool realRoots, float ts0, float ts1, vec3 n0,
                           vec3 n1, vec3 d, float tMin, float tMax) {
-  // ts == 0 stays 0 even if back overflowed (0 · ∞ would be NaN).
-  float t0 = ts0 == 0.0 ? 0.0 : ts0 * s.back;
-  float t1 = ts1 == 0.0 ? 0.0 : ts1 * s.back;
+  float t0 = rayhitSphereUnscale(s, ts0);
+  float t1 = rayhitSphereUnscale(s, ts1);
   bool in0 = t0 >= tMin && t0 <= tMax;
   bool in1 = t1 >= tMin && t1 <= tMax;
   float t = in0 ? t0 : t1;
