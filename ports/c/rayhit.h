@@ -36,8 +36,8 @@ typedef enum rh_reason {
     RH_PARALLEL = 1,      /* plane: D·n = 0 (or t not finite), origin off the plane */
     RH_IN_PLANE = 2,      /* plane: D·n = 0, origin on the plane: every t solves it */
     RH_NO_REAL_ROOTS = 3, /* sphere: discriminant < 0 */
-    RH_BEHIND = 4,        /* every root < t_min */
-    RH_BEYOND = 5,        /* roots exist, none in range, some >= t_min (so > t_max) */
+    RH_BEHIND = 4,        /* every root < t_min, or the picked root's t rounds to -inf */
+    RH_BEYOND = 5,        /* roots exist, none in range, some >= t_min (so > t_max), or the picked t rounds to +inf */
     RH_INVALID_INPUT = 6  /* non-finite number, zero direction or normal, radius <= 0, bad range */
 } rh_reason;
 

@@ -55,8 +55,8 @@ export type RootChoice =
   | 'tangent' // Δ = 0: the double root is in range
   | 'nearer-root' // t0 is in range: the entry point
   | 'far-root' // t0 < tMin ≤ t1 ≤ tMax: the origin is inside (or t0 is cut off by tMin)
-  | 'both-behind' // t1 < tMin
-  | 'beyond'; // no root in range, some ≥ tMin
+  | 'both-behind' // t1 < tMin, or the picked root's t rounds to −∞ (behind every finite t)
+  | 'beyond'; // no root in range, some ≥ tMin, or the picked root's t rounds to +∞
 
 export interface SphereSteps {
   readonly valid: boolean;

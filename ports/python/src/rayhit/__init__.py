@@ -57,8 +57,8 @@ class Reason(IntEnum):
     PARALLEL = 1  # plane: D·n = 0 (or t not finite), origin off the plane
     IN_PLANE = 2  # plane: D·n = 0, origin on the plane: every t solves it
     NO_REAL_ROOTS = 3  # sphere: discriminant < 0
-    BEHIND = 4  # every root < t_min
-    BEYOND = 5  # roots exist, none in range, some >= t_min (so > t_max)
+    BEHIND = 4  # every root < t_min, or the picked root's t rounds to -inf
+    BEYOND = 5  # roots exist, none in range, some >= t_min (so > t_max), or the picked t rounds to +inf
     INVALID_INPUT = 6  # non-finite number, zero direction or normal, radius <= 0, bad range
 
     @property
