@@ -172,7 +172,7 @@
     };
     view?.setPointerCapture(e.pointerId);
     view?.classList.add('dragging');
-    sr.controls.enabled = false;
+    sr.setOrbit(false);
     select(h.id, false);
     view?.focus({ preventScroll: true });
   }
@@ -214,7 +214,7 @@
     drag = null;
     view?.classList.remove('dragging');
     if (sr) {
-      sr.controls.enabled = true;
+      sr.setOrbit(true);
       sr.requestRender();
     }
   }

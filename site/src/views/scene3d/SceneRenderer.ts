@@ -30,7 +30,7 @@ import {
   type Material,
   type Object3D,
 } from 'three';
-import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import type { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { V3, ViewModel } from '../types';
 import {
   PAGE_BACKGROUND,
@@ -98,7 +98,17 @@ const UP = new Vector3(0, 1, 0);
 export class SceneRenderer {
   readonly renderer: WebGLRenderer;
   readonly camera = new PerspectiveCamera(FOV, 1, 0.01, 1000);
-  readonly controls: OrbitControls;
+  /**
+   * Orbit and zoom, fetched after the first frame (the first image does not need them, and they
+   * are ~5 KB of the page's first-screen JavaScript); null until then. They share `target`.
+   */
+  private controls: OrbitControls | null = null;
+  private controlsRequested = false;
+  private orbitEnabled = true;
+  private disposed = false;
+  /** The point the camera orbits and looks at (the controls' target, once they exist). */
+  private readonly target = new Vector3();
+  private distanceLimits = { min: 0, max: Infinity };
   private readonly scene = new Scene();
   private readonly content = new Group();
   private readonly handleGroup = new Group();
@@ -162,10 +172,35 @@ export class SceneRenderer {
     const sun = new DirectionalLight(0xffffff, 1.6);
     sun.position.set(3, 5, 4);
     this.scene.add(sun, this.content, this.handleGroup);
-    this.controls = new OrbitControls(this.camera, canvas);
-    this.controls.enableDamping = false;
-    this.controls.addEventListener('change', () => this.requestRender());
-    this.controls.addEventListener('start', () => (this.userMoved = true));
+  }
+
+  /** Orbiting on or off (off while a handle is dragged); kept until the controls arrive. */
+  setOrbit(enabled: boolean): void {
+    this.orbitEnabled = enabled;
+    if (this.controls) this.controls.enabled = enabled;
+  }
+
+  /** Fetches the orbit controls once, when the browser is idle after the first frame. */
+  private loadControls(): void {
+    if (this.controlsRequested) return;
+    this.controlsRequested = true;
+    const start = (): void => {
+      void import('three/examples/jsm/controls/OrbitControls.js').then(({ OrbitControls }) => {
+        if (this.disposed) return;
+        const c = new OrbitControls(this.camera, this.canvas);
+        c.target = this.target;
+        c.enableDamping = false;
+        c.minDistance = this.distanceLimits.min;
+        c.maxDistance = this.distanceLimits.max;
+        c.enabled = this.orbitEnabled;
+        c.addEventListener('change', () => this.requestRender());
+        c.addEventListener('start', () => (this.userMoved = true));
+        c.update();
+        this.controls = c;
+      });
+    };
+    if (typeof requestIdleCallback === 'function') requestIdleCallback(start, { timeout: 500 });
+    else setTimeout(start, 50);
   }
 
   get contextLost(): boolean {
@@ -262,7 +297,7 @@ export class SceneRenderer {
   /** Renders now (used by requestRender's frame, and by tests wanting a synchronous frame). */
   render(): void {
     if (this.lost || !this.view) return;
-    const target = this.controls.target;
+    const target = this.target;
     const d = this.camera.position.distanceTo(target);
     const { near, far } = clipPlanes(d, this.viewBounds.radius);
     this.camera.near = near;
@@ -289,6 +324,7 @@ export class SceneRenderer {
     const rank = { handle: 0, marker: 1, note: 2, tick: 3 } as const;
     const labels = [...this.handleLabels, ...this.labels].sort((p, q) => rank[p.cls] - rank[q.cls]);
     this.onRender({ labels, labelPoints: labels.map((l) => this.project(l.anchor)) });
+    this.loadControls();
   }
 
   /** Canvas-pixel position of a point in view units. */
@@ -330,7 +366,8 @@ export class SceneRenderer {
 
   dispose(): void {
     cancelAnimationFrame(this.pending);
-    this.controls.dispose();
+    this.disposed = true;
+    this.controls?.dispose();
     this.content.clear();
     this.handleGroup.clear();
     for (const g of Object.values(this.geo)) g.dispose();
@@ -348,11 +385,14 @@ export class SceneRenderer {
     const c = new Vector3(b.center.x, b.center.y, b.center.z);
     this.camera.position.copy(c).addScaledVector(dir, dist);
     this.camera.up.copy(UP);
-    this.controls.target.copy(c);
-    this.controls.minDistance = dist * 0.05;
-    this.controls.maxDistance = dist * 8;
+    this.target.copy(c);
+    this.distanceLimits = { min: dist * 0.05, max: dist * 8 };
     this.camera.lookAt(c);
-    this.controls.update();
+    if (this.controls) {
+      this.controls.minDistance = this.distanceLimits.min;
+      this.controls.maxDistance = this.distanceLimits.max;
+      this.controls.update();
+    }
   }
 
   private mat(
