@@ -246,10 +246,20 @@ function expectationBlocks(
     if (an?.pointEdge && an.alternative?.reason !== edgeAlt) {
       throw new Error('generate: a case at the point-overflow edge has another alternative');
     }
+    // The sphere's edge trades a finite t for behind / beyond, the plane's for parallel.
+    const finiteT = sol.result.hit || 'overflowHit' in sol;
     const tAlt =
-      sol.result.hit || 'overflowHit' in sol ? ['behind', 'beyond'] : ['hit', 'invalid-input'];
-    if (an?.tEdge && !tAlt.includes(an.alternative?.reason ?? '')) {
-      throw new Error('generate: a case at the t-overflow edge has another alternative');
+      kind === 'sphere'
+        ? finiteT
+          ? ['behind', 'beyond']
+          : ['hit', 'invalid-input']
+        : sol.result.reason === 'parallel'
+          ? ['hit', 'behind', 'beyond', 'invalid-input']
+          : ['parallel'];
+    if (an?.tEdge && !an.anyAcceptable && !tAlt.includes(an.alternative?.reason ?? '')) {
+      throw new Error(
+        `generate: a case at the t-overflow edge has another alternative: ${JSON.stringify(an.alternative)} for ${JSON.stringify(sol.result)}`,
+      );
     }
   }
   out.tolerance32 = tolJson(an32);

@@ -734,13 +734,16 @@ function classifyPlaneFull(
   x: PlaneExact,
   fmt: Format,
   detail: Detail,
+  clampT = false,
 ): { result: Result; overflowHit?: HitResult } {
   if (x.denom.m === 0n) {
     return { result: { hit: false, reason: x.numer.m === 0n ? 'in-plane' : 'parallel' } };
   }
-  const t = roundQuot(x.numer, x.denom, fmt);
-  // Near-parallel: a t that overflows the format is reported as parallel, never as a hit.
-  if (!Number.isFinite(t)) return { result: { hit: false, reason: 'parallel' } };
+  const tq = roundQuot(x.numer, x.denom, fmt);
+  // Near-parallel: a t that overflows the format is reported as parallel, never as a hit
+  // (clampT: the answer of an implementation whose t rounded to ±max instead, for the band).
+  if (!Number.isFinite(tq) && !clampT) return { result: { hit: false, reason: 'parallel' } };
+  const t = Number.isFinite(tq) ? tq : Math.sign(tq) * formatMax(fmt);
   if (planeCmp(x, x.tMin) < 0) return { result: { hit: false, reason: 'behind' } };
   if (planeCmp(x, x.tMax) > 0) return { result: { hit: false, reason: 'beyond' } };
   const overflows =
@@ -884,14 +887,18 @@ export function sphereTolerance(sol: SphereSolution): Tolerance {
  * — 64 ulps of the scale for a ray that meets the plane squarely, widening as the dot products
  * cancel (near-parallel with an inexact n·D).
  */
-export function planeTolerance(sol: PlaneSolution): Tolerance {
+export function planeTolerance(sol: PlaneSolution, tAbs?: number): Tolerance {
   const x = sol.exact!;
   const fmt = sol.fmt;
   const u = unitRoundoff(fmt);
   const dl = sol.dirLength!;
   // A nonzero n·D that rounds to 0 still bounds t: floor it at the smallest subnormal.
   const denom = x.denom.m === 0n ? 0 : Math.max(Math.abs(roundDy(x.denom)), Number.MIN_VALUE);
-  const t = x.denom.m === 0n ? 0 : Math.abs(roundQuot(x.numer, x.denom));
+  // tAbs: the bound for a t of that size (the band at the top of t's range asks about ±max).
+  // A t that rounds to ∞ is bounded as ±max (its band asks whether it is finite).
+  const t =
+    tAbs ??
+    (x.denom.m === 0n ? 0 : Math.min(Math.abs(roundQuot(x.numer, x.denom)), Number.MAX_VALUE));
   const { normal: n, point: P, origin: O, direction: D } = x.src;
   // A zero n_i contributes nothing (also when |P_i| + |O_i| overflows: no 0·∞).
   const spread = n.reduce(
@@ -1089,6 +1096,16 @@ function rootCmp(x: SphereExact, root: Root, K: Dy): -1 | 0 | 1 {
   return signSqrtExpr(sub(neg(x.halfB), mul(K, x.a)), dyInt(root.s), x.disc);
 }
 
+/**
+ * The low end of the window T − tol at the top of t's range, but no lower than T/2: a bound
+ * that wide says nothing about overflow (t = 1e6 is not near it).
+ */
+function edgeFloor(T: Dy, tol: Dy): Dy {
+  const half: Dy = { m: T.m, e: T.e - 1 };
+  const lo = sub(T, tol);
+  return cmp(lo, half) > 0 ? lo : half;
+}
+
 /** Whether |root| lies within tol of the format's overflow threshold T (where t rounds to ±∞). */
 function rootNearOverflow(x: SphereExact, root: Root, tol: number, fmt: Format): boolean {
   const tv = rootValue(x, root, fmt);
@@ -1096,7 +1113,7 @@ function rootNearOverflow(x: SphereExact, root: Root, tol: number, fmt: Format):
   if (Math.abs(tv) + 2 * tol < 2 ** fmt.emax) return false;
   const T = overflowThreshold(fmt);
   const d = dy(Math.min(tol, Number.MAX_VALUE));
-  const lo = cmp(T, d) > 0 ? sub(T, d) : ZERO;
+  const lo = edgeFloor(T, d);
   const hi = add(T, d);
   const up = rootCmp(x, root, lo) >= 0 && rootCmp(x, root, hi) <= 0;
   return up || (rootCmp(x, root, neg(lo)) <= 0 && rootCmp(x, root, neg(hi)) >= 0);
@@ -1260,6 +1277,18 @@ export function analyzePlane(sol: PlaneSolution): Analysis | null {
       () => exactChain ?? planeExactChain(x, fmt),
     );
   if (edge && !alternative) alternative = pointEdgeAlternative(sol);
+  // t within its tolerance (taken at |t| = max) of the overflow threshold: finite or ±∞, and so
+  // a finite-t answer or parallel, is rounding, unless every step is exact.
+  const tEdge =
+    x.denom.m !== 0n &&
+    planeNearOverflow(x, planeTolerance(sol, formatMax(fmt)).t, fmt) &&
+    !(exactChain ?? planeExactChain(x, fmt));
+  if (tEdge && !alternative) {
+    const lost = !Number.isFinite(roundQuot(x.numer, x.denom, fmt));
+    alternative = lost
+      ? classifyPlaneFull(x, fmt, sol.detail ?? 'full', true).result
+      : { hit: false, reason: 'parallel' };
+  }
   const frontFaceEither = sol.result.hit && band;
   return {
     tolerance,
@@ -1270,6 +1299,20 @@ export function analyzePlane(sol: PlaneSolution): Analysis | null {
     ...(alternative ? { alternative } : {}),
     frontFaceEither,
     pointEdge: edge,
-    tEdge: false,
+    tEdge,
   };
+}
+
+/** Whether |numer/denom| lies within tol of the format's overflow threshold, decided exactly. */
+function planeNearOverflow(x: PlaneExact, tol: number, fmt: Format): boolean {
+  const tv = roundQuot(x.numer, x.denom, fmt);
+  if (Math.abs(tv) + 2 * tol < 2 ** fmt.emax) return false;
+  const T = overflowThreshold(fmt);
+  const d = dy(Math.min(tol, Number.MAX_VALUE));
+  const lo = edgeFloor(T, d);
+  const hi = add(T, d);
+  // sign(numer/denom − K) = sign(denom)·sign(numer − K·denom)
+  const s = sign(x.denom);
+  const above = (K: Dy) => s * sign(sub(x.numer, mul(K, x.denom)));
+  return (above(lo) >= 0 && above(hi) <= 0) || (above(neg(lo)) <= 0 && above(neg(hi)) >= 0);
 }

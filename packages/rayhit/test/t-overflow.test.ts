@@ -18,7 +18,9 @@ import {
 import {
   F32,
   F64,
+  analyzePlane,
   analyzeSphere,
+  solvePlane,
   solveSphere,
   type Format,
   type SphereInput,
@@ -252,6 +254,30 @@ describe('the rule, case by case (|D| = 2^-1020: t = distance·2^1020)', () => {
     expect(intersectRaySphereF32(...sphereArgs(s))).toEqual({ hit: false, reason: 'behind' });
     expect(solveSphere(s, F32).result).toEqual({ hit: false, reason: 'behind' });
     expect(run(s)).toMatchObject({ hit: true, t: -(32 - 2 ** -7) * 2 ** 124 });
+  });
+});
+
+describe('the plane at the top of t (oracle): t = MAX exact is a hit, 2^1024 parallel in a band', () => {
+  const plane = (z: number) => ({
+    origin: [0, 0, 0] as V3,
+    direction: [0, 0, 2 ** -1020] as V3,
+    point: [0, 0, z] as V3,
+    normal: [0, 0, 1] as V3,
+    tMin: 0,
+    tMax: Infinity,
+  });
+  it('every step exact at t = MAX: a hit, no band', () => {
+    const sol = solvePlane(plane(16 - 2 ** -49), F64);
+    expect(sol.result).toMatchObject({ hit: true, t: MAX });
+    expect(analyzePlane(sol)).toMatchObject({ tEdge: false });
+  });
+  it('t = 2^1024 rounds to ∞: parallel, with the hit at MAX as the alternative', () => {
+    const sol = solvePlane(plane(16), F64);
+    expect(sol.result).toEqual({ hit: false, reason: 'parallel' });
+    const an = analyzePlane(sol)!;
+    expect(an).toMatchObject({ tEdge: true, alternative: { hit: true, t: MAX } });
+    // its bound is the one at |t| = MAX (64 ulps of it), not the whole range
+    expect(an.tolerance.t).toBeLessThan(MAX * 2 ** -40);
   });
 });
 
