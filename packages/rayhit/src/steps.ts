@@ -16,7 +16,7 @@ import { sphereVariant } from './variants.js';
 // The intermediate values the page shows, each read off the one kernel (never recomputed).
 
 export interface PlaneSteps {
-  /** False when the input is invalid; then every number below is NaN. */
+  /** False when the input is invalid; then every number below is NaN (but see `overflow`). */
   readonly valid: boolean;
   /** n·D: zero means the ray is parallel to the plane. */
   readonly denom: number;
@@ -26,6 +26,11 @@ export interface PlaneSteps {
   readonly tRaw: number;
   /** The hit's t, NaN on a miss. */
   readonly t: number;
+  /**
+   * The inputs are fine and t is finite, but the hit's point O + tD is past the float range: the
+   * answer is invalid-input because of where the hit is, not because of what was given.
+   */
+  readonly overflow: boolean;
   readonly case: ReasonName;
   readonly result: Intersection;
 }
@@ -34,15 +39,18 @@ export function planeSteps(ray: Ray, plane: Plane, range?: Range): PlaneSteps {
   const s = newPlaneSolution();
   solveRayPlane('f64', ray, plane, range, s);
   const valid = s.code !== REASONS.indexOf('invalid-input');
+  // The kernel keeps n·D of a point-overflow answer; every other invalid-input has none.
+  const overflow = !valid && s.denom === s.denom;
   // Undo the kernel's exact power-of-two scaling of n for display.
-  const denom = valid ? s.denom / s.sN : NaN;
-  const numer = valid ? s.numer / s.sN : NaN;
+  const denom = valid || overflow ? s.denom / s.sN : NaN;
+  const numer = valid || overflow ? s.numer / s.sN : NaN;
   return {
     valid,
     denom,
     numer,
-    tRaw: valid ? numer / denom : NaN,
+    tRaw: valid || overflow ? numer / denom : NaN,
     t: s.t,
+    overflow,
     case: REASONS[s.code] ?? 'invalid-input',
     result: planeIntersection(ray, s),
   };
@@ -55,7 +63,8 @@ export type RootChoice =
   | 'tangent' // Δ = 0: the double root is in range
   | 'nearer-root' // t0 is in range: the entry point
   | 'far-root' // t0 < tMin ≤ t1 ≤ tMax: the origin is inside (or t0 is cut off by tMin)
-  | 'both-behind' // t1 < tMin, or the picked root's t rounds to −∞ (behind every finite t)
+  | 'both-behind' // t1 < tMin
+  | 'overflow' // the root the range picks rounds to ±∞ (behind / beyond), or its hit's point does (invalid-input)
   | 'beyond'; // no root in range, some ≥ tMin, or the picked root's t rounds to +∞
 
 export interface SphereSteps {
@@ -104,10 +113,14 @@ export function sphereSteps(ray: Ray, sphere: Sphere, range?: Range): SphereStep
   const textbook = sphereVariant('textbook', 'f64', ray, sphere, range);
   let chosen: 't0' | 't1' | null = null;
   let why: RootChoice;
-  if (!valid) why = 'invalid-input';
+  // Past the float range: with tMin = −∞ no finite root is behind, with tMax = +∞ none is beyond,
+  // and an invalid-input with its roots kept is a hit whose point overflowed.
+  const tMin = range?.tMin ?? 0;
+  const tMax = range?.tMax ?? Infinity;
+  if (!valid) why = s.t0 === s.t0 ? 'overflow' : 'invalid-input';
   else if (reason === 'no-real-roots') why = 'no-real-roots';
-  else if (reason === 'behind') why = 'both-behind';
-  else if (reason === 'beyond') why = 'beyond';
+  else if (reason === 'behind') why = tMin === -Infinity ? 'overflow' : 'both-behind';
+  else if (reason === 'beyond') why = tMax === Infinity ? 'overflow' : 'beyond';
   else if (s.t === s.t0) {
     chosen = 't0';
     why = s.t0 === s.t1 ? 'tangent' : 'nearer-root';

@@ -87,4 +87,48 @@ describe('formula variants', () => {
     expect(sphereVariant('nope' as never, 'f64', ...inside).reason).toBe('invalid-input');
     expect(sphereVariant('rtg', 'f16' as never, ...inside).reason).toBe('invalid-input');
   });
+
+  it('says when an answer is what it is only because a number left the float range', () => {
+    // A finite t whose point O + tD overflows (vector plane/point-overflow-far-t): n·D is shown.
+    const p = planeSteps(
+      { origin: v(0, 0, 0), direction: v(1e10, 0, 1e-300) },
+      { point: v(0, 0, 1), normal: v(0, 0, 1) },
+    );
+    expect([p.case, p.overflow, p.denom, p.numer, p.tRaw]).toEqual([
+      'invalid-input',
+      true,
+      1e-300,
+      1,
+      1 / 1e-300, // the quotient as the kernel divides it
+    ]);
+    const bad = planeSteps(
+      { origin: v(0, 0, 0), direction: v(0, 0, 0) },
+      { point: v(0, 0, 1), normal: v(0, 0, 1) },
+    );
+    expect([bad.case, bad.overflow, bad.denom]).toEqual(['invalid-input', false, NaN]);
+    // The sphere: the hit's point past MAX (sphere/point-overflow-just-past) …
+    const far = sphereSteps(
+      { origin: v(1.7976931348623157e308, 0, 0), direction: v(1, 0, 0) },
+      { center: v(1.7976931348623157e308, 0, 0), radius: 9.9792015476736e291 },
+    );
+    expect([far.case, far.why]).toEqual(['invalid-input', 'overflow']);
+    // … the entry root below −MAX with tMin = −∞ (sphere/t-overflow-entry-behind) …
+    const tiny = { origin: v(15.9921875, 0, 0), direction: v(8.900295434028806e-308, 0, 0) };
+    const all = { tMin: -Infinity, tMax: Infinity };
+    const behind = sphereSteps(tiny, { center: v(0, 0, 0), radius: 16 }, all);
+    expect([behind.case, behind.why, behind.t0]).toEqual(['behind', 'overflow', -Infinity]);
+    // … both roots past +MAX with tMax = +∞ (sphere/t-overflow-both-beyond) …
+    const ahead = sphereSteps(
+      { origin: v(-32, 0, 0), direction: v(8.900295434028806e-308, 0, 0) },
+      { center: v(0, 0, 0), radius: 8 },
+    );
+    expect([ahead.case, ahead.why]).toEqual(['beyond', 'overflow']);
+    // … while an ordinary behind, beyond and invalid input keep their own reasons.
+    const ray = { origin: v(0, 0, 5), direction: v(0, 0, 1) };
+    expect(sphereSteps(ray, { center: v(0, 0, 0), radius: 1 }).why).toBe('both-behind');
+    expect(sphereSteps(ray, { center: v(0, 0, 20), radius: 1 }, { tMax: 2 }).why).toBe('beyond');
+    expect(
+      sphereSteps({ ...ray, direction: v(0, 0, 0) }, { center: v(0, 0, 0), radius: 1 }).why,
+    ).toBe('invalid-input');
+  });
 });

@@ -38,7 +38,9 @@ export function planeCaseWhy(s: PlaneSteps): string {
     case 'beyond':
       return 't > tMax: the plane is past the end of the range.';
     case 'invalid-input':
-      return 'The input is invalid (a zero direction or normal, or tMin > tMax): the library refuses it.';
+      return s.overflow
+        ? 't is finite, but the hit’s point O + tD is past the largest double (about 1.8 × 10³⁰⁸): there is no point to report, so the library answers invalid-input rather than a hit at infinity.'
+        : 'The input is invalid (a zero direction or normal, or tMin > tMax): the library refuses it.';
     default:
       return '';
   }
@@ -63,7 +65,9 @@ function decideTex(s: PlaneSteps, tMin: number, tMax: number): string {
     case 'beyond':
       return `${T} = ${fmt(s.tRaw)} > t_{\\max} = ${fmt(tMax)} \\Rightarrow \\text{beyond}`;
     default:
-      return `\\text{invalid input}`;
+      return s.overflow
+        ? `${T} = ${fmt(s.tRaw)},\\ ${O} + ${T}${D} \\text{ is not finite} \\Rightarrow \\text{invalid input}`
+        : `\\text{invalid input}`;
   }
 }
 

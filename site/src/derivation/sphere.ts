@@ -44,6 +44,10 @@ export function sphereCaseWhy(s: SphereSteps): string {
       return 'The roots exist but none is in [tMin, tMax], and some is ≥ tMin: the sphere is past tMax.';
     case 'no-real-roots':
       return 'Δ < 0: no real t solves the equation; the line passes the sphere by.';
+    case 'overflow':
+      return s.case === 'invalid-input'
+        ? 'The roots are finite, but the hit cannot be represented: its point O + tD (or its normal) is past what a double holds, so the library answers invalid-input rather than a hit at infinity.'
+        : `The root the range picks is beyond the largest double (about 1.8 × 10³⁰⁸; |D| is tiny beside the distances): its t rounds to ${s.case === 'behind' ? '−∞, so the answer is behind' : '+∞, so the answer is beyond'} — never the other root, which is not the first in range.`;
     default:
       return 'The input is invalid (a zero direction, r ≤ 0, or tMin > tMax): the library refuses it.';
   }
@@ -63,6 +67,10 @@ function caseTex(s: SphereSteps, tMin: number, tMax: number): string {
       return `t_0 = ${fmt(s.t0)},\\ t_1 = ${fmt(s.t1)} \\notin ${rng} \\Rightarrow \\text{beyond}`;
     case 'no-real-roots':
       return `${DEL} = ${fmt(s.discRtg)} < 0 \\Rightarrow \\text{no real roots}`;
+    case 'overflow':
+      return s.case === 'invalid-input'
+        ? `t_0 = ${fmt(s.t0)},\\ t_1 = ${fmt(s.t1)};\\ \\text{the hit is not finite} \\Rightarrow \\text{invalid input}`
+        : `t_0 = ${fmt(s.t0)},\\ t_1 = ${fmt(s.t1)} \\Rightarrow \\text{${s.case}}`;
     default:
       return `\\text{invalid input}`;
   }
