@@ -85,6 +85,18 @@ export interface SphereSteps {
   readonly discRtg: number;
   /** The quarter discriminant Δ' = b'² − ac (RTG form) that the kernel's roots use. */
   readonly disc: number;
+  /**
+   * The sign of Δ' as the kernel computed it (−1, 0, 1; NaN when invalid). The same as the sign
+   * of `disc` unless the value written out at your scale underflowed to 0 or overflowed.
+   */
+  readonly discSign: number;
+  /**
+   * The exact powers of two the kernel scaled by before squaring (D by 2^scaleD, L and r by
+   * 2^scaleL; both 0 when the numbers were squarable as given): at other scales the values
+   * above are the kernel's divided back, and may show 0 or ∞ where the kernel's did not.
+   */
+  readonly scaleD: number;
+  readonly scaleL: number;
   /** √Δ' (NaN when Δ' < 0). */
   readonly sqrtDisc: number;
   /** The roots, t0 ≤ t1 (NaN when Δ' < 0). */
@@ -139,6 +151,10 @@ export function sphereSteps(ray: Ray, sphere: Sphere, range?: Range): SphereStep
     discRtg: valid ? 4 * disc : NaN,
     disc: valid ? disc : NaN,
     sqrtDisc: valid && disc >= 0 ? Math.sqrt(disc) : NaN,
+    discSign: valid ? Math.sign(s.disc) : NaN,
+    // sD, sL are powers of two: their log2 is an integer (rounded against any last-bit error).
+    scaleD: valid ? Math.round(Math.log2(sD)) : 0,
+    scaleL: valid ? Math.round(Math.log2(sL)) : 0,
     t0: s.t0,
     t1: s.t1,
     chosen,

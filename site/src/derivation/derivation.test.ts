@@ -92,6 +92,26 @@ function allSteps(scene = DEFAULT_SCENE): Step[] {
 }
 
 describe('derivations', () => {
+  it('takes the sign of Δ from the kernel and says when it scaled, at a scale whose squares underflow', () => {
+    // |D| ~ 1e-307: a = D·D underflows to 0 when written out, Δ too; the kernel's Δ' is positive.
+    const scene = {
+      ...DEFAULT_SCENE,
+      ray: { origin: { x: -32, y: 0, z: 0 }, direction: { x: 8.900295434028806e-308, y: 0, z: 0 } },
+      sphere: { center: { x: 0, y: 0, z: 0 }, radius: 8 },
+    };
+    const d = sphereDerivation(scene);
+    const formula = d.steps.find((st) => st.id === 'formula')!;
+    expect(d.solved.a).toBe(0);
+    expect(d.solved.discSign).toBe(1);
+    expect(formula.why.startsWith('Δ > 0')).toBe(true);
+    expect(formula.why).toContain(`multiplies D by 2^${d.solved.scaleD}`);
+    expect(d.solved.scaleD).toBeGreaterThan(900);
+    // At the default scene nothing is scaled and nothing is said.
+    const plain0 = sphereDerivation(DEFAULT_SCENE);
+    expect([plain0.solved.scaleD, plain0.solved.scaleL]).toEqual([0, 0]);
+    expect(plain0.steps.find((st) => st.id === 'formula')!.why).not.toContain('2^');
+  });
+
   for (const preset of PRESETS) {
     it(`every step of preset ${preset.id} renders with KaTeX in strict mode`, () => {
       const steps = allSteps(preset.scene);

@@ -2,6 +2,7 @@ import { add, dot, length, scale, sphereSteps, type SphereSteps } from 'rayhit';
 import type { Scene } from '../state/scene';
 import { sym } from './colors';
 import { fmt, fmtp, plain } from './fmt';
+import { scaledNote } from './scaled';
 import type { Step } from './types';
 
 export interface GeometricDerivation {
@@ -34,7 +35,7 @@ export function geometricDerivation(scene: Scene): GeometricDerivation {
   const d2 = dot(w, w);
   const closest = add(sphere.center, w);
   const r2 = sphere.radius * sphere.radius;
-  const halfChord = s.disc >= 0 ? s.sqrtDisc / s.a : null;
+  const halfChord = s.discSign >= 0 ? s.sqrtDisc / s.a : null;
   const len = length(d);
   const steps: Step[] = [
     {
@@ -70,7 +71,9 @@ export function geometricDerivation(scene: Scene): GeometricDerivation {
       title: 'It is the same discriminant, without cancellation',
       sym: `\\Delta' = b'^2 - ${A}c = ${A}\\,\\bigl(${R}^2 - d^2\\bigr) = \\tfrac{${DEL}}{4}`,
       num: `\\Delta' = ${fmtp(s.a)}\\cdot(${fmt(r2)} - ${fmt(d2)}) = ${fmt(s.disc)}`,
-      why: 'b′² and a·c are both about |L|², huge for a distant sphere, and their difference cancels; r² − d² subtracts two numbers about r², so it keeps its digits (Ray Tracing Gems ch. 7).',
+      why:
+        'b′² and a·c are both about |L|², huge for a distant sphere, and their difference cancels; r² − d² subtracts two numbers about r², so it keeps its digits (Ray Tracing Gems ch. 7).' +
+        scaledNote(s),
       terms: ['a', 'r', 'Delta'],
       decides: true,
     },

@@ -1,6 +1,7 @@
 import { dot, sphereSteps, type ReasonName, type SphereSteps } from 'rayhit';
 import type { Scene } from '../state/scene';
 import { col, sym } from './colors';
+import { scaledNote } from './scaled';
 import { fmt, fmtp, fmtVec, plain } from './fmt';
 import type { Step } from './types';
 
@@ -123,11 +124,11 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
       sym: `${T} = \\dfrac{-${B} \\pm \\sqrt{${DEL}}}{2${A}},\\quad ${DEL} = ${B}^2 - 4${A}${Cc}`,
       num: `${DEL} = ${fmtp(s.b)}^2 - 4\\cdot${fmtp(s.a)}\\cdot${fmtp(s.c)} = ${col('Delta', fmt(dt))} ${discSign}`,
       why:
-        s.disc < 0
+        (s.discSign < 0
           ? 'Δ < 0: the square root is not real, so the line misses the sphere (and √ of it is NaN in code).'
-          : s.disc === 0
+          : s.discSign === 0
             ? 'Δ = 0: the two roots coincide, the ray is tangent.'
-            : 'Δ > 0: two real roots, the entry and the exit.',
+            : 'Δ > 0: two real roots, the entry and the exit.') + scaledNote(s),
       terms: ['t', 'b', 'a', 'c', 'Delta'],
       decides: s.case === 'no-real-roots',
     },
@@ -136,7 +137,7 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
       title: 'The two roots, ordered',
       sym: `t_0 \\le t_1:\\quad q = -\\bigl(b' + \\operatorname{sign}(b')\\sqrt{\\Delta'}\\bigr),\\ t_0, t_1 = \\tfrac{q}{${A}}, \\tfrac{${Cc}}{q}`,
       num:
-        s.disc >= 0
+        s.discSign >= 0
           ? `t_0 = ${fmt(s.t0)},\\quad t_1 = ${fmt(s.t1)}`
           : `\\text{no real roots: } t_0, t_1 = ${fmt(s.t0)}`,
       why: 'The same roots, computed so that no subtraction cancels: −b′ and √Δ′ are added with the same sign, and the other root comes from t0·t1 = c/a.',
@@ -175,7 +176,7 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
       title: 'Its roots',
       sym: `${T} = \\dfrac{-${B} \\pm \\sqrt{${B}^2 - 4${A}${Cc}}}{2${A}}`,
       num:
-        s0.valid && s0.disc >= 0
+        s0.valid && s0.discSign >= 0
           ? `t_0 = ${fmt(s0.t0)},\\quad t_1 = ${fmt(s0.t1)}`
           : `${DEL} ${s0.valid ? '< 0' : '= \\mathrm{NaN}'}:\\ \\text{no real roots}`,
       why: 'Now move the sphere: replacing O by L = O − C is all it takes, as the general derivation shows.',
@@ -208,17 +209,17 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
     title: 'Why min(t0, t1) is wrong',
     sym: `\\min(t_0, t_1) = t_0`,
     num:
-      s.disc < 0 || !s.valid
+      s.discSign < 0 || !s.valid
         ? `\\min(\\mathrm{NaN}, \\mathrm{NaN}) = \\mathrm{NaN}`
         : `\\min(${fmt(s.t0)}, ${fmt(s.t1)}) = ${fmt(s.t0)}${s.t0 < tMin ? ` < t_{\\min}` : ''}`,
     why:
-      s.disc < 0 || !s.valid
+      s.discSign < 0 || !s.valid
         ? 'With no root, √Δ is NaN and min() returns NaN: a NaN t compares false with everything, so the miss is only caught if you test for it.'
         : s.t0 < tMin
           ? 'Here t0 is before tMin: min() returns a point behind the ray (with the origin inside, the hit is t1).'
           : 'Here min() happens to be right, because t0 is in range; move O inside the sphere to see it fail.',
     terms: ['t'],
-    decides: s.t0 < tMin || s.disc < 0,
+    decides: s.t0 < tMin || s.discSign < 0,
   };
   return { origin, steps, halfB, minTrap, solved: s, caseName: s.case, summary: sphereSummary(s) };
 }

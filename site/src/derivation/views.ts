@@ -49,7 +49,7 @@ export function planeView(scene: Scene, d: PlaneDerivation): ViewModel {
 export function sphereView(scene: Scene, d: SphereDerivation): ViewModel {
   const s = d.solved;
   const markers: Marker[] = [];
-  if (s.valid && s.disc >= 0) {
+  if (s.valid && s.discSign >= 0) {
     const roots: ['t0' | 't1', number, string][] = [
       ['t0', s.t0, s.t0 === s.t1 ? 'tangent' : 'entry'],
       ['t1', s.t1, 'exit'],
