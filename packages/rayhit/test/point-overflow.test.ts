@@ -17,7 +17,6 @@ import {
   intersectSphereBatch,
   mat4Identity,
   planeSteps,
-  REASONS,
   sphereSteps,
   type Intersection,
 } from '../src/index.js';
@@ -34,6 +33,7 @@ import {
   type V3,
 } from '../../../vectors/oracle.js';
 import { SEED, uniform } from './support/families.js';
+import { expectBatchMatchesScalar } from './support/batch.js';
 import { answerOf, judgePlane, judgeSphere, planeArgs, sphereArgs } from './support/judge.js';
 
 console.log(`point-overflow.test: fast-check seed ${SEED} (replay with RAYHIT_SEED=${SEED})`);
@@ -265,27 +265,11 @@ describe('one answer from every entry point', () => {
         }
         // One sphere per batch: the first scene's, every ray of the batch against it.
         const [, sphere, range] = sphereArgs(scenes[0]!);
-        const n = scenes.length;
-        const rays = {
-          ox: Float64Array.from(scenes, (s) => s.origin[0]),
-          oy: Float64Array.from(scenes, (s) => s.origin[1]),
-          oz: Float64Array.from(scenes, (s) => s.origin[2]),
-          dx: Float64Array.from(scenes, (s) => s.direction[0]),
-          dy: Float64Array.from(scenes, (s) => s.direction[1]),
-          dz: Float64Array.from(scenes, (s) => s.direction[2]),
-        };
-        const out = { t: new Float64Array(n), reason: new Uint8Array(n) };
-        intersectSphereBatch(rays, sphere, range, out);
-        for (let i = 0; i < n; i++) {
-          const s = scenes[i]!;
-          const r = intersectRaySphere(
-            { origin: v(s.origin), direction: v(s.direction) },
-            sphere,
-            range,
-          );
-          expect(REASONS[out.reason[i]!]).toBe(r.hit ? 'hit' : r.reason);
-          expect(out.t[i]).toBe(r.hit ? r.t : NaN);
-        }
+        expectBatchMatchesScalar(
+          scenes,
+          (rays, out) => intersectSphereBatch(rays, sphere, range, out),
+          (ray) => intersectRaySphere(ray, sphere, range),
+        );
       }),
       { seed: SEED, numRuns: 300 },
     );
@@ -302,27 +286,11 @@ describe('one answer from every entry point', () => {
           assertFiniteHit(tr, 'transformed plane', p);
         }
         const [, plane, range] = planeArgs(scenes[0]!);
-        const n = scenes.length;
-        const rays = {
-          ox: Float64Array.from(scenes, (s) => s.origin[0]),
-          oy: Float64Array.from(scenes, (s) => s.origin[1]),
-          oz: Float64Array.from(scenes, (s) => s.origin[2]),
-          dx: Float64Array.from(scenes, (s) => s.direction[0]),
-          dy: Float64Array.from(scenes, (s) => s.direction[1]),
-          dz: Float64Array.from(scenes, (s) => s.direction[2]),
-        };
-        const out = { t: new Float64Array(n), reason: new Uint8Array(n) };
-        intersectPlaneBatch(rays, plane, range, out);
-        for (let i = 0; i < n; i++) {
-          const p = scenes[i]!;
-          const r = intersectRayPlane(
-            { origin: v(p.origin), direction: v(p.direction) },
-            plane,
-            range,
-          );
-          expect(REASONS[out.reason[i]!]).toBe(r.hit ? 'hit' : r.reason);
-          expect(out.t[i]).toBe(r.hit ? r.t : NaN);
-        }
+        expectBatchMatchesScalar(
+          scenes,
+          (rays, out) => intersectPlaneBatch(rays, plane, range, out),
+          (ray) => intersectRayPlane(ray, plane, range),
+        );
       }),
       { seed: SEED, numRuns: 300 },
     );

@@ -11,7 +11,6 @@ import {
   intersectRaySphere,
   intersectRaySphereF32,
   intersectSphereBatch,
-  REASONS,
   sphereSteps,
   type Intersection,
 } from '../src/index.js';
@@ -27,6 +26,7 @@ import {
   type V3,
 } from '../../../vectors/oracle.js';
 import { SEED, uniform } from './support/families.js';
+import { expectBatchMatchesScalar } from './support/batch.js';
 import { answerOf, judgeSphere, sphereArgs } from './support/judge.js';
 
 console.log(`t-overflow.test: fast-check seed ${SEED} (replay with RAYHIT_SEED=${SEED})`);
@@ -177,24 +177,11 @@ describe('a root whose t overflows, against the exact oracle', () => {
           );
         }
         const [, sphere, range] = sphereArgs(scenes[0]!);
-        const n = scenes.length;
-        const col = (f: (s: SphereInput) => number) => Float64Array.from(scenes, f);
-        const rays = {
-          ox: col((s) => s.origin[0]),
-          oy: col((s) => s.origin[1]),
-          oz: col((s) => s.origin[2]),
-          dx: col((s) => s.direction[0]),
-          dy: col((s) => s.direction[1]),
-          dz: col((s) => s.direction[2]),
-        };
-        const out = { t: new Float64Array(n), reason: new Uint8Array(n) };
-        intersectSphereBatch(rays, sphere, range, out);
-        for (let i = 0; i < n; i++) {
-          const [ray] = sphereArgs(scenes[i]!);
-          const r = intersectRaySphere(ray, sphere, range);
-          expect(REASONS[out.reason[i]!]).toBe(r.hit ? 'hit' : r.reason);
-          expect(out.t[i]).toBe(r.hit ? r.t : NaN);
-        }
+        expectBatchMatchesScalar(
+          scenes,
+          (rays, out) => intersectSphereBatch(rays, sphere, range, out),
+          (ray) => intersectRaySphere(ray, sphere, range),
+        );
       }),
       { seed: SEED, numRuns: 300 },
     );
