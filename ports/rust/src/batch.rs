@@ -3,8 +3,9 @@
 
 use core::fmt;
 
-use crate::{Float, Intersection, Plane, Range, Ray, Sphere, Vec3};
-use crate::{intersect_ray_plane, intersect_ray_sphere};
+use crate::plane::plane_kernel;
+use crate::sphere::sphere_kernel;
+use crate::{Float, Plane, Range, Ray, Reason, Sphere, Vec3};
 
 /// Rays as a structure of arrays: ray `i` is origin `(ox[i], oy[i], oz[i])`, direction
 /// `(dx[i], dy[i], dz[i])`. All six slices must have the same length.
@@ -81,40 +82,40 @@ impl<F: Float> RayBatch<'_, F> {
         }
         Ok(n)
     }
-
-    /// Ray `i`.
-    #[inline]
-    fn ray(&self, i: usize) -> Ray<F> {
-        Ray::new(
-            Vec3::new(self.ox[i], self.oy[i], self.oz[i]),
-            Vec3::new(self.dx[i], self.dy[i], self.dz[i]),
-        )
-    }
 }
 
-/// Runs `kernel` on every ray, writing t and the code; returns the number of hits.
+/// Runs `kernel` (a hit's t, or the miss reason) on every ray, writing t and the code;
+/// returns the number of hits.
+#[inline]
 fn run<F: Float>(
     rays: &RayBatch<'_, F>,
     out: &mut BatchOut<'_, F>,
-    kernel: impl Fn(Ray<F>) -> Intersection<F>,
+    kernel: impl Fn(Ray<F>) -> Result<F, Reason>,
 ) -> Result<usize, BatchLengthError> {
     let n = rays.checked_len(out)?;
+    // Every slice cut to exactly n: the compiler then proves each index in bounds once, and the
+    // loop body has no bounds checks (and no panic paths) to keep it from inlining the kernel.
+    let (ox, oy, oz) = (&rays.ox[..n], &rays.oy[..n], &rays.oz[..n]);
+    let (dx, dy, dz) = (&rays.dx[..n], &rays.dy[..n], &rays.dz[..n]);
+    let (out_t, out_code) = (&mut out.t[..n], &mut out.code[..n]);
     let mut hits = 0;
     for i in 0..n {
-        let result = kernel(rays.ray(i));
-        out.code[i] = result.code();
-        out.t[i] = match result.t() {
-            Some(t) => {
+        let ray = Ray::new(
+            Vec3::new(ox[i], oy[i], oz[i]),
+            Vec3::new(dx[i], dy[i], dz[i]),
+        );
+        (out_t[i], out_code[i]) = match kernel(ray) {
+            Ok(t) => {
                 hits += 1;
-                t
+                (t, 0)
             }
-            None => F::NAN, // no hit has this t
+            Err(reason) => (F::NAN, reason.code()), // no hit has this t
         };
     }
     Ok(hits)
 }
 
-/// [`intersect_ray_sphere`] for every ray of the batch: writes `out.t` and `out.code`, returns
+/// [`intersect_ray_sphere`](crate::intersect_ray_sphere) for every ray of the batch: writes `out.t` and `out.code`, returns
 /// the number of hits, or an error (and writes nothing) if the slice lengths do not fit.
 ///
 /// ```
@@ -137,16 +138,18 @@ pub fn intersect_sphere_batch<F: Float>(
     mut out: BatchOut<'_, F>,
 ) -> Result<usize, BatchLengthError> {
     run(rays, &mut out, |ray| {
-        intersect_ray_sphere(ray, sphere, range)
+        sphere_kernel(ray, sphere, range).map(|hit| hit.t)
     })
 }
 
-/// [`intersect_ray_plane`] for every ray of the batch, as [`intersect_sphere_batch`].
+/// [`intersect_ray_plane`](crate::intersect_ray_plane) for every ray of the batch, as [`intersect_sphere_batch`].
 pub fn intersect_plane_batch<F: Float>(
     rays: &RayBatch<'_, F>,
     plane: Plane<F>,
     range: Range<F>,
     mut out: BatchOut<'_, F>,
 ) -> Result<usize, BatchLengthError> {
-    run(rays, &mut out, |ray| intersect_ray_plane(ray, plane, range))
+    run(rays, &mut out, |ray| {
+        plane_kernel(ray, plane, range).map(|hit| hit.t)
+    })
 }

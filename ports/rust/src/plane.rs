@@ -35,13 +35,44 @@ use crate::{Float, Intersection, Plane, Range, Ray, Reason, Vec3};
 ///     Intersection::Miss(Reason::Parallel)
 /// );
 /// ```
+#[inline]
 pub fn intersect_ray_plane<F: Float>(
     ray: Ray<F>,
     plane: Plane<F>,
     range: Range<F>,
 ) -> Intersection<F> {
+    match plane_kernel(ray, plane, range) {
+        Ok(hit) => Intersection::Hit {
+            t: hit.t,
+            point: hit.point,
+            normal: plane.normal.normalized(),
+            front_face: hit.denom < F::ZERO,
+        },
+        Err(reason) => Intersection::Miss(reason),
+    }
+}
+
+/// The plane kernel's hit: t, the point, and the sign source for the front face.
+pub(crate) struct PlaneHit<F> {
+    /// The crossing, in the caller's units.
+    pub t: F,
+    /// origin + t·direction.
+    pub point: Vec3<F>,
+    /// n·D at the kernel's scale (its sign is that of D·normal).
+    pub denom: F,
+}
+
+/// The one ray–plane kernel: [`intersect_ray_plane`] and the batch are built on it. The unit
+/// normal (a square root and three divisions) is the caller's, so a batch keeping only t
+/// never computes it per ray.
+#[inline]
+pub(crate) fn plane_kernel<F: Float>(
+    ray: Ray<F>,
+    plane: Plane<F>,
+    range: Range<F>,
+) -> Result<PlaneHit<F>, Reason> {
     if ray.validate().is_err() || plane.validate().is_err() || range.validate().is_err() {
-        return Intersection::Miss(Reason::InvalidInput);
+        return Err(Reason::InvalidInput);
     }
     let (w, e_w) = difference(plane.point, ray.origin);
     // n's scale cancels in the quotient; D's and (P₀ − O)'s come back through 2^(e_w − e_d).
@@ -56,32 +87,27 @@ pub fn intersect_ray_plane<F: Float>(
         } else {
             Reason::Parallel
         };
-        return Intersection::Miss(reason);
+        return Err(reason);
     }
     // + 0 turns a −0 quotient into +0.
     let t = (numer / denom).scale2(e_w + e_w2 - e_d) + F::ZERO;
     if !t.is_finite() {
         // Near-parallel: the crossing is farther than any float can say.
-        return Intersection::Miss(Reason::Parallel);
+        return Err(Reason::Parallel);
     }
     if t < range.t_min {
-        return Intersection::Miss(Reason::Behind);
+        return Err(Reason::Behind);
     }
     if t > range.t_max {
-        return Intersection::Miss(Reason::Beyond);
+        return Err(Reason::Beyond);
     }
     let point = ray.at(t);
     if !point.is_finite() {
         // t is finite but O + t·D is past the float range: no usable hit, and not parallel
         // either (D·n ≠ 0 and t is known). The scene leaves the range: invalid input.
-        return Intersection::Miss(Reason::InvalidInput);
+        return Err(Reason::InvalidInput);
     }
-    Intersection::Hit {
-        t,
-        point,
-        normal: plane.normal.normalized(),
-        front_face: denom < F::ZERO,
-    }
+    Ok(PlaneHit { t, point, denom })
 }
 
 /// `a − b`, as `(v, e)` with a − b = v·2^e; halves first if the plain difference overflows.

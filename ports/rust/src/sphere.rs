@@ -3,7 +3,7 @@
 
 use crate::float::rescale_exponent;
 use crate::plane::difference;
-use crate::{Float, Intersection, Range, Ray, Reason, Sphere};
+use crate::{Float, Intersection, Range, Ray, Reason, Sphere, Vec3};
 
 /// Intersects `ray` with `sphere`, returning the smallest root in the closed `range`.
 ///
@@ -39,13 +39,55 @@ use crate::{Float, Intersection, Range, Ray, Reason, Sphere};
 ///     Intersection::Miss(Reason::Behind)
 /// );
 /// ```
+#[inline]
 pub fn intersect_ray_sphere<F: Float>(
     ray: Ray<F>,
     sphere: Sphere<F>,
     range: Range<F>,
 ) -> Intersection<F> {
+    match sphere_kernel(ray, sphere, range) {
+        Ok(hit) => {
+            // Hit − C = h + (±√Δ'/a)·D, both at the sphere's own scale: unlike L + t·D, this
+            // does not cancel when the sphere is tiny next to its distance.
+            let normal = (hit.h + hit.d * (hit.signed_root / hit.a)).normalized();
+            Intersection::Hit {
+                t: hit.t,
+                point: hit.point,
+                normal,
+                front_face: hit.d.dot(normal) < F::ZERO,
+            }
+        }
+        Err(reason) => Intersection::Miss(reason),
+    }
+}
+
+/// The sphere kernel's hit: what every entry point needs, and what the normal is built from.
+pub(crate) struct SphereHit<F> {
+    /// The smallest root in range, in the caller's units.
+    pub t: F,
+    /// origin + t·direction.
+    pub point: Vec3<F>,
+    /// From the centre to the ray's closest point, at the sphere's own scale.
+    pub h: Vec3<F>,
+    /// The direction at its own scale.
+    pub d: Vec3<F>,
+    /// a = D·D at that scale.
+    pub a: F,
+    /// −√Δ' for the entering root t0, +√Δ' for the leaving root t1 (at h's scale).
+    pub signed_root: F,
+}
+
+/// The one ray–sphere kernel: [`intersect_ray_sphere`] and the batch are built on it. It
+/// leaves the normal's square root and divisions to the caller, so a batch that keeps only t
+/// never computes them, whether or not the compiler inlines it.
+#[inline]
+pub(crate) fn sphere_kernel<F: Float>(
+    ray: Ray<F>,
+    sphere: Sphere<F>,
+    range: Range<F>,
+) -> Result<SphereHit<F>, Reason> {
     if ray.validate().is_err() || sphere.validate().is_err() || range.validate().is_err() {
-        return Intersection::Miss(Reason::InvalidInput);
+        return Err(Reason::InvalidInput);
     }
     // |D|∞ and max(|L|∞, r) outside 2^±(MAX_EXP/5) are rescaled to near 1 by exact powers of
     // two: every step below is then the unscaled one times a power of two (no rounding
@@ -71,7 +113,7 @@ pub fn intersect_ray_sphere<F: Float>(
     let (h, r) = (h.scale2(-e_m), r.scale2(-e_m));
     let disc = a * (r * r - h.dot(h));
     if disc < F::ZERO {
-        return Intersection::Miss(Reason::NoRealRoots);
+        return Err(Reason::NoRealRoots);
     }
     let root_m = disc.sqrt();
     let sqrt_disc = root_m.scale2(e_m);
@@ -90,22 +132,21 @@ pub fn intersect_ray_sphere<F: Float>(
 
     let shift = e_s - e_d;
     let (t0_user, t1_user) = (t0.scale2(shift), t1.scale2(shift));
-    // The root's offset from the closest approach is ∓√Δ'/a: entering for t0, leaving for t1.
     // A root is compared as it is, ±∞ included (`Range::contains` would skip it and try the
     // other root, which is then not the smallest in range).
     let within = |t: F| range.t_min <= t && t <= range.t_max;
-    let (offset, t) = if within(t0_user) {
-        (-root_m / a, t0_user)
+    let (signed_root, t) = if within(t0_user) {
+        (-root_m, t0_user)
     } else if within(t1_user) {
-        (root_m / a, t1_user)
+        (root_m, t1_user)
     } else if t1_user < range.t_min {
-        return Intersection::Miss(Reason::Behind);
+        return Err(Reason::Behind);
     } else {
-        return Intersection::Miss(Reason::Beyond);
+        return Err(Reason::Beyond);
     };
     if !t.is_finite() {
         // The chosen root's t overflows: it lies before (behind) or past (beyond) every finite t.
-        return Intersection::Miss(if t < F::ZERO {
+        return Err(if t < F::ZERO {
             Reason::Behind
         } else {
             Reason::Beyond
@@ -116,15 +157,14 @@ pub fn intersect_ray_sphere<F: Float>(
     if !point.is_finite() {
         // Only for scenes near the float limit: the hit the range picks has no representable
         // point, so it is no hit (and the other root is not tried: it is not the contract's hit).
-        return Intersection::Miss(Reason::InvalidInput);
+        return Err(Reason::InvalidInput);
     }
-    // Hit − C = h + offset·D, both at the sphere's own scale: unlike L + t·D, this does not
-    // cancel when the sphere is tiny next to its distance.
-    let normal = (h + d * offset).normalized();
-    Intersection::Hit {
+    Ok(SphereHit {
         t,
         point,
-        normal,
-        front_face: d.dot(normal) < F::ZERO,
-    }
+        h,
+        d,
+        a,
+        signed_root,
+    })
 }
