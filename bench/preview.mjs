@@ -14,24 +14,14 @@ import { execFileSync, spawn } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { CHROMIUM_PATH as CHROMIUM, launchChromium } from '../scripts/chromium.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const dist = `${root}site/${process.env.RAYHIT_DIST ?? 'dist'}/index.html`;
 const serveScript = `${root}site/serve.mjs`;
-const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 // A switch Chromium ignores, so that this run's browser processes can be found in /proc.
 const MARKER = `--rayhit-bench-preview=${process.pid}`;
-const ARGS = [
-  MARKER,
-  '--headless=new',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1',
-  '--component-updater=url-source=http://127.0.0.1:9',
-];
+const ARGS = [MARKER];
 const FRAMES = Number(process.env.PREVIEW_BENCH_FRAMES ?? 10);
 const BATCHES = Number(process.env.PREVIEW_BENCH_BATCHES ?? 5);
 const CPU_RUNS = Number(process.env.PREVIEW_BENCH_CPU_RUNS ?? 5);
@@ -134,7 +124,7 @@ async function sizePreview(page, w, h) {
 
 async function main() {
   const server = await serve();
-  const browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS });
+  const browser = await launchChromium(ARGS);
   const rows = [];
   try {
     // DPR 1, so CSS pixels are image pixels (the cap and budget do not interfere).
@@ -276,7 +266,7 @@ async function main() {
 const loadAtStart = loadavg()[0].toFixed(1);
 let browserVersion = null;
 try {
-  const b = await chromium.launch({ executablePath: CHROMIUM, args: ARGS });
+  const b = await launchChromium(ARGS);
   browserVersion = b.version();
   await b.close();
 } catch {

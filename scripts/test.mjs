@@ -28,7 +28,7 @@ const chromium = () => existsSync(process.env.CHROMIUM_PATH ?? '/usr/bin/chromiu
 const steps = [
   ['lint: eslint', 'npx', ['eslint', '.', '--max-warnings=0']],
   ['lint: prettier', 'npx', ['prettier', '--check', '.']],
-  ['types: library, vectors, bench', 'npm', ['run', '--silent', 'typecheck']],
+  ['types: library, vectors, bench, browser tests', 'npm', ['run', '--silent', 'typecheck']],
   [
     'types: site (svelte-check)',
     'npx',

@@ -2,29 +2,24 @@
 // every section's view loaded, in every preset's state, and with a field showing its error.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { AxeBuilder } from '@axe-core/playwright';
-import type { Browser, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import { PRESETS } from '../src/state/presets';
-import { launchBrowser, openPage, settle, startServer, type Opened, type Server } from './harness';
+import { type Opened, settle, useSession } from './harness';
 import { field, showView } from './page';
 
 const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
 
-let server: Server;
-let browser: Browser;
+const session = useSession();
 let opened: Opened;
 
 beforeAll(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-  opened = await openPage(browser, server);
+  opened = await session.open();
   for (const id of ['ray', 'plane', 'transform', 'sphere', 'geometric'] as const)
     await showView(opened.page, id);
 });
 
 afterAll(async () => {
   await opened?.close();
-  await browser?.close();
-  await server?.close();
 });
 
 /** Each violation as "rule (impact): selectors — help", so a failure says what to fix. */
@@ -61,7 +56,7 @@ describe('axe-core, WCAG 2.2 A/AA', () => {
   });
 
   test('a rejected link showing its notice', async () => {
-    const o = await openPage(browser, server, { hash: 'o=not-a-number' });
+    const o = await session.open({ hash: 'o=not-a-number' });
     try {
       await expect(o.page.locator('.intro .notice').count()).resolves.toBe(1);
       expect(await violations(o.page)).toEqual([]);

@@ -2,36 +2,16 @@
 // every preset clicked, every code tab opened — logs no console error, throws nothing, asks no
 // other origin for anything, and violates nothing in its Content-Security-Policy. The recorder
 // itself is proven able to see a violation.
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import type { Browser } from 'playwright-core';
+import { describe, expect, test } from 'vitest';
 import { PRESETS } from '../src/state/presets';
-import {
-  allProblems,
-  cspViolations,
-  launchBrowser,
-  openPage,
-  settle,
-  startServer,
-  type Server,
-} from './harness';
+import { allProblems, cspViolations, settle, useSession } from './harness';
 import { showView } from './page';
 
-let server: Server;
-let browser: Browser;
-
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const session = useSession();
 
 describe('a full reading of the page', () => {
   test('has zero console errors, uncaught errors, foreign requests and CSP violations', async () => {
-    const o = await openPage(browser, server);
+    const o = await session.open();
     const { page, problems } = o;
     try {
       const sections = await page.$$eval('main section[id]', (els) => els.map((e) => e.id));
@@ -59,7 +39,7 @@ describe('a full reading of the page', () => {
   });
 
   test('declares a CSP without unsafe-inline or unsafe-eval, and every asset is local', async () => {
-    const o = await openPage(browser, server);
+    const o = await session.open();
     try {
       const csp = await o.page.$eval('meta[http-equiv="Content-Security-Policy"]', (m) =>
         m.getAttribute('content'),
@@ -71,7 +51,7 @@ describe('a full reading of the page', () => {
         performance.getEntriesByType('resource').map((e) => e.name),
       );
       expect(urls.length).toBeGreaterThan(0);
-      expect(urls.filter((u) => !u.startsWith(`${server.origin}/`))).toEqual([]);
+      expect(urls.filter((u) => !u.startsWith(`${session.server.origin}/`))).toEqual([]);
     } finally {
       await o.close();
     }
@@ -82,7 +62,7 @@ describe('the recorder', () => {
   // (eval is not tried here: code run through the DevTools protocol is exempt from the page's
   // CSP, so it would prove nothing; the meta test above checks that unsafe-eval is absent.)
   test('sees an inline script, an inline style and a foreign fetch being refused', async () => {
-    const o = await openPage(browser, server);
+    const o = await session.open();
     try {
       const outcome = await o.page.evaluate(async () => {
         const s = document.createElement('script');

@@ -5,7 +5,9 @@
 import { spawn } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
+import type { Browser, BrowserContext, Page } from 'playwright-core';
+import { afterAll, beforeAll } from 'vitest';
+import { CHROMIUM_PATH, launchChromium } from '../../scripts/chromium.mjs';
 
 export const SITE_DIR = fileURLToPath(new URL('..', import.meta.url));
 /** The built page; RAYHIT_DIST (relative to site/) names another build directory, as in vite.config.ts. */
@@ -13,19 +15,6 @@ export const DIST_INDEX = fileURLToPath(
   new URL(`../${process.env.RAYHIT_DIST ?? 'dist'}/index.html`, import.meta.url),
 );
 const SERVE = fileURLToPath(new URL('../serve.mjs', import.meta.url));
-
-export const CHROMIUM_PATH = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-
-/** WebGL and WebGL2 through SwiftShader, and no network beyond 127.0.0.1. */
-export const CHROMIUM_ARGS: readonly string[] = [
-  '--headless=new',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1',
-  '--component-updater=url-source=http://127.0.0.1:9',
-];
 
 /** Throws a message saying what to run when the built page is missing. */
 export function assertBuilt(): void {
@@ -93,10 +82,46 @@ export async function startServer(): Promise<Server> {
 
 export async function launchBrowser(extraArgs: readonly string[] = []): Promise<Browser> {
   assertBuilt();
-  return chromium.launch({
-    executablePath: CHROMIUM_PATH,
-    args: [...CHROMIUM_ARGS, ...extraArgs],
+  return launchChromium(extraArgs);
+}
+
+/** What one test file shares: the built page served, and Chromium running. */
+export interface Session {
+  readonly server: Server;
+  readonly browser: Browser;
+  /** openPage on this session's browser and server. */
+  open(opts?: OpenOptions): Promise<Opened>;
+}
+
+/**
+ * Starts the server and the browser before the calling file's first test and closes both after
+ * its last (vitest beforeAll / afterAll). Call it once, at the top of a test file.
+ */
+export function useSession(extraArgs: readonly string[] = []): Session {
+  let server: Server | undefined;
+  let browser: Browser | undefined;
+  beforeAll(async () => {
+    server = await startServer();
+    browser = await launchBrowser(extraArgs);
   });
+  afterAll(async () => {
+    await browser?.close();
+    await server?.close();
+  });
+  const session: Session = {
+    get server() {
+      return server ?? notStarted('server');
+    },
+    get browser() {
+      return browser ?? notStarted('browser');
+    },
+    open: (opts) => openPage(session.browser, session.server, opts),
+  };
+  return session;
+}
+
+function notStarted(what: string): never {
+  throw new Error(`the session's ${what} starts in beforeAll: use it inside a hook or a test`);
 }
 
 /** Everything the page did that it must not do; every list should stay empty. */

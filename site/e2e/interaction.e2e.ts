@@ -1,20 +1,12 @@
 // The three ways to move a value — dragging its handle with the mouse, stepping the handle with
 // the keyboard, and a number field's arrow keys — each change the scene, every number in the
 // derivation, the results, and the link; and invalid text in a field changes none of them.
-import { afterAll, beforeAll, beforeEach, describe, expect, test } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeEach, describe, expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
 import { NUM_SPECS, VEC_SPECS, type Scene } from '../src/state/scene';
 import { sphereDerivation } from '../src/derivation/sphere';
 import { planeDerivation } from '../src/derivation/plane';
-import {
-  allProblems,
-  launchBrowser,
-  openPage,
-  settle,
-  startServer,
-  type Opened,
-  type Server,
-} from './harness';
+import { allProblems, type Opened, settle, useSession } from './harness';
 import { pageMismatches } from './expected';
 import {
   allFieldTexts,
@@ -30,24 +22,16 @@ import {
   waitForHashChange,
 } from './page';
 
-let server: Server;
-let browser: Browser;
+const session = useSession();
 let opened: Opened;
-
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
 
 beforeEach(async () => {
   await opened?.close();
-  opened = await openPage(browser, server);
+  opened = await session.open();
 });
 
 afterAll(async () => {
   await opened?.close();
-  await browser?.close();
-  await server?.close();
 });
 
 /** The "your numbers" TeX of the sphere and plane derivations the page must show for a scene. */

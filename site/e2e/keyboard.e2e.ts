@@ -1,39 +1,23 @@
 // A keyboard-only reader: Tab walks through every control of every section (and out of the
 // 3D views, which use Tab for their handles) without getting stuck, every focused control shows
 // where focus is, arrow keys step fields, and presets activate with Enter and Space.
-import { afterAll, beforeAll, beforeEach, describe, expect, test } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeEach, describe, expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
 import { NUM_SPECS } from '../src/state/scene';
 import { presetById } from '../src/state/presets';
-import {
-  allProblems,
-  launchBrowser,
-  openPage,
-  settle,
-  startServer,
-  type Opened,
-  type Server,
-} from './harness';
+import { allProblems, type Opened, settle, useSession } from './harness';
 import { sameScene, sceneFromFields, showView } from './page';
 
-let server: Server;
-let browser: Browser;
+const session = useSession();
 let opened: Opened;
-
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
 
 beforeEach(async () => {
   await opened?.close();
-  opened = await openPage(browser, server);
+  opened = await session.open();
 });
 
 afterAll(async () => {
   await opened?.close();
-  await browser?.close();
-  await server?.close();
 });
 
 const FOCUSABLE =

@@ -2,31 +2,13 @@
 // sections 2–9 are fetched only once that screen is drawn, then mounted top to bottom. A reader
 // must never see the difference: a link to a section lands on it with its content, the header's
 // links keep the scene, and nothing in view moves while the sections above it arrive.
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
+import { describe, expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
 import { DEFAULT_SCENE } from '../src/state/scene';
-import {
-  allProblems,
-  launchBrowser,
-  openPage,
-  startServer,
-  waitForReady,
-  type Server,
-} from './harness';
+import { allProblems, useSession, waitForReady } from './harness';
 import { field, sameScene, sceneFromFields, waitForHashChange } from './page';
 
-let server: Server;
-let browser: Browser;
-
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const session = useSession();
 
 const LATER = ['plane', 'transform', 'sphere', 'geometric', 'precision', 'pixels', 'code', 'cheat'];
 const CHUNK =
@@ -62,11 +44,11 @@ const FIRST_SCREEN = `(() => {
 
 describe('the first screen', () => {
   test('is drawn before any later section is fetched; then every section loads unscrolled', async () => {
-    const o = await openPage(browser, server, { ready: false });
+    const o = await session.open({ ready: false });
     try {
       // A second navigation, so the init script runs before the page's own scripts.
       await o.context.addInitScript(FIRST_SCREEN);
-      await o.page.goto(`${server.url}?first`, { waitUntil: 'load' });
+      await o.page.goto(`${session.server.url}?first`, { waitUntil: 'load' });
       await waitForReady(o.page);
       const r = await o.page.evaluate(() => ({
         first: (window as unknown as { __firstScreen: number | null }).__firstScreen,
@@ -93,7 +75,7 @@ describe('a link to a section', () => {
   test.each(['sphere', 'precision', 'cheat'])(
     '#%s opened in a fresh page lands on it, with its content and the default scene',
     async (id) => {
-      const o = await openPage(browser, server, { hash: id });
+      const o = await session.open({ hash: id });
       try {
         await expect(o.page.locator(`#${id}.later`).count()).resolves.toBe(0);
         const top = await topOf(o.page, `#${id}`);
@@ -115,7 +97,7 @@ describe('a link to a section', () => {
   );
 
   test('in the header keeps the edited scene and scrolls to the section', async () => {
-    const o = await openPage(browser, server);
+    const o = await session.open();
     try {
       await field(o.page, 'sphere.radius').fill('2.5');
       await waitForHashChange(o.page, '');
@@ -137,9 +119,9 @@ describe('a link to a section', () => {
 
 describe('scrolling before the later sections have arrived', () => {
   test('the heading in view does not move while the sections above it mount', async () => {
-    const o = await openPage(browser, server, { ready: false });
+    const o = await session.open({ ready: false });
     try {
-      await o.page.goto(`${server.url}?scroll`, { waitUntil: 'commit' });
+      await o.page.goto(`${session.server.url}?scroll`, { waitUntil: 'commit' });
       await o.page.waitForSelector('#sphere-title');
       const y = await o.page.evaluate(() => {
         const h = document.getElementById('sphere-title');

@@ -2,17 +2,8 @@
 // holds exactly the preset's scene, in its fields and its link, and every case label, t and
 // reason it shows equals the library's answer for that scene.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import type { Browser } from 'playwright-core';
 import { PRESETS } from '../src/state/presets';
-import {
-  allProblems,
-  launchBrowser,
-  openPage,
-  settle,
-  startServer,
-  type Opened,
-  type Server,
-} from './harness';
+import { allProblems, type Opened, settle, useSession } from './harness';
 import { libraryCase, pageMismatches } from './expected';
 import {
   sameScene,
@@ -22,20 +13,15 @@ import {
   waitForHashChange,
 } from './page';
 
-let server: Server;
-let browser: Browser;
+const session = useSession();
 let opened: Opened;
 
 beforeAll(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-  opened = await openPage(browser, server);
+  opened = await session.open();
 });
 
 afterAll(async () => {
   await opened?.close();
-  await browser?.close();
-  await server?.close();
 });
 
 describe('the default scene', () => {

@@ -1,42 +1,26 @@
 // Every derivation line is TeX built from formatted numbers; KaTeX must typeset every one of
 // them for every scene the page accepts — tiny, huge, negative and scientific numbers included.
 // (A line KaTeX rejects is shown as raw TeX source with the class tex-error.)
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { beforeAll, describe, expect, test } from 'vitest';
 import fc from 'fast-check';
-import type { Browser } from 'playwright-core';
 import type { Scene } from '../src/state/scene';
 import { encodeScene } from '../src/state/url';
-import {
-  allProblems,
-  launchBrowser,
-  openPage,
-  startServer,
-  texErrors,
-  type Server,
-} from './harness';
+import { allProblems, texErrors, useSession } from './harness';
 import { sceneArb, sceneWith } from './arbitraries';
 
 // A new seed each run, printed below; E2E_SEED=<n> replays one. (Seed 1850611136 found the
 // plane view that drew no handles for a subnormal plane normal: fixed in the view's units.)
 const SEED = Number(process.env.E2E_SEED ?? Math.floor(Math.random() * 2 ** 31));
 
-let server: Server;
-let browser: Browser;
+const session = useSession();
 
-beforeAll(async () => {
+beforeAll(() => {
   console.log(`tex.e2e.ts: fast-check seed ${SEED} (rerun with E2E_SEED=${SEED})`);
-  server = await startServer();
-  browser = await launchBrowser();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
 });
 
 /** The TeX lines KaTeX rejected for this scene, loaded from its link. */
 async function errorsFor(scene: Scene): Promise<string[]> {
-  const o = await openPage(browser, server, { hash: encodeScene(scene) });
+  const o = await session.open({ hash: encodeScene(scene) });
   try {
     const errors = await texErrors(o.page);
     expect(allProblems(o.problems)).toEqual([]);

@@ -7,9 +7,8 @@
 // site/src/state/url.ts, the module the page is built from) in this process; a sample of them
 // (every hand-written hostile link plus E2E_URL_NAVIGATIONS, default 200, of the generated
 // ones) is also loaded for real in Chromium, where the page parses location.hash on start.
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { beforeAll, describe, expect, test } from 'vitest';
 import fc from 'fast-check';
-import type { Browser } from 'playwright-core';
 import {
   DEFAULT_SCENE,
   NUM_PATHS,
@@ -20,7 +19,7 @@ import {
   checkScene,
 } from '../src/state/scene';
 import { decodeScene, encodeScene } from '../src/state/url';
-import { allProblems, launchBrowser, openPage, startServer, type Server } from './harness';
+import { allProblems, useSession } from './harness';
 import { pageMismatches } from './expected';
 import { sceneArb } from './arbitraries';
 import {
@@ -40,18 +39,10 @@ const NAVIGATIONS = Number(process.env.E2E_URL_NAVIGATIONS ?? 200);
 // Text that only a hostile link contains: it must never appear in a notice or the page.
 const MARK = 'ZQX';
 
-let server: Server;
-let browser: Browser;
+const session = useSession();
 
-beforeAll(async () => {
+beforeAll(() => {
   console.log(`urls.e2e.ts: fast-check seed ${SEED} (rerun with E2E_SEED=${SEED})`);
-  server = await startServer();
-  browser = await launchBrowser();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
 });
 
 const KEYS = [...VEC_PATHS.map((p) => VEC_SPECS[p].key), ...NUM_PATHS.map((p) => NUM_SPECS[p].key)];
@@ -268,7 +259,7 @@ describe('a link the page wrote', () => {
     for (const scene of [s, ...scenes]) {
       const hash = encodeScene(scene);
       console.log(`round trip of #${hash}`);
-      const o = await openPage(browser, server, { hash });
+      const o = await session.open({ hash });
       try {
         expect(sameScene(await sceneFromFields(o.page), scene)).toBe(true);
         const url = await sceneFromUrl(o.page);
@@ -284,7 +275,7 @@ describe('a link the page wrote', () => {
   });
 
   test('a scene edited in one page opens identically from its link in another', async () => {
-    const a = await openPage(browser, server);
+    const a = await session.open();
     try {
       await field(a.page, 'sphere.center.x').fill('-0');
       await field(a.page, 'range.tMax').fill('12.5');
@@ -296,7 +287,7 @@ describe('a link the page wrote', () => {
       await a.page.waitForFunction(() => location.hash.includes('pd=123456'));
       const scene = await sceneFromFields(a.page);
       const href = await a.page.evaluate(() => location.href);
-      const b = await browser.newContext();
+      const b = await session.browser.newContext();
       try {
         const page = await b.newPage();
         await page.goto(href);
@@ -342,7 +333,7 @@ describe(`${FUZZ_RUNS} malformed or hostile links`, () => {
       ...HOSTILE,
       ...generated.filter((_, i) => i % stride === 0).slice(0, NAVIGATIONS),
     ];
-    const o = await openPage(browser, server);
+    const o = await session.open();
     const { page, problems } = o;
     const baseline = await page.evaluate(() =>
       JSON.stringify(
@@ -354,7 +345,9 @@ describe(`${FUZZ_RUNS} malformed or hostile links`, () => {
     const failures: string[] = [];
     try {
       for (const [i, hash] of sample.entries()) {
-        await page.goto(`${server.url}?fuzz=${i}#${hash}`, { waitUntil: 'domcontentloaded' });
+        await page.goto(`${session.server.url}?fuzz=${i}#${hash}`, {
+          waitUntil: 'domcontentloaded',
+        });
         await page.waitForSelector('#precision input');
         const seen = await page.evaluate(() => location.hash);
         const d = openedWith(seen);

@@ -3,34 +3,21 @@
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { PRESETS } from '../src/state/presets';
-import {
-  allProblems,
-  launchBrowser,
-  openPage,
-  settle,
-  startServer,
-  texErrors,
-  type Server,
-} from './harness';
+import { allProblems, launchBrowser, openPage, settle, texErrors, useSession } from './harness';
 import { pageMismatches } from './expected';
 import { field, handlePoint, sceneFromFields, showView, summary, type SectionId } from './page';
 
 const VIEWS: readonly SectionId[] = ['ray', 'plane', 'transform', 'sphere', 'geometric'];
 
-let server: Server;
-let browser: Browser;
+const session = useSession();
 let noWebglBrowser: Browser;
 
 beforeAll(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
   noWebglBrowser = await launchBrowser(['--disable-webgl', '--disable-webgl2']);
 });
 
 afterAll(async () => {
-  await browser?.close();
   await noWebglBrowser?.close();
-  await server?.close();
 });
 
 /** Distinct colours in a screenshot of an element (decoded by the browser itself). */
@@ -54,7 +41,7 @@ describe.each([
   ['getContext returning null', 'script'],
 ] as const)('without WebGL (%s)', (_how, how) => {
   test('derivations, numbers and plots work, and each 3D view is a clear notice', async () => {
-    const o = await openPage(how === 'flag' ? noWebglBrowser : browser, server, {
+    const o = await openPage(how === 'flag' ? noWebglBrowser : session.browser, session.server, {
       webgl: how === 'flag' ? true : false,
       ready: false,
     });
@@ -97,7 +84,7 @@ describe.each([
 
 describe('WebGL context loss', () => {
   test('the sphere view shows a notice while lost, then draws the current scene again', async () => {
-    const o = await openPage(browser, server);
+    const o = await session.open();
     const { page, problems } = o;
     try {
       await showView(page, 'sphere');

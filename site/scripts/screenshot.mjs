@@ -1,6 +1,6 @@
 // Screenshots of the built page in headless Chromium, and every console error / CSP violation.
 // Usage: node site/scripts/screenshot.mjs [outDir] [hash]   (serves site/dist itself)
-import { chromium } from 'playwright-core';
+import { launchChromium } from '../../scripts/chromium.mjs';
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { mkdirSync } from 'node:fs';
@@ -15,18 +15,7 @@ const server = spawn(process.execPath, [fileURLToPath(new URL('../serve.mjs', im
 });
 await new Promise((resolve) => server.stdout.once('data', resolve));
 
-const browser = await chromium.launch({
-  executablePath: '/usr/bin/chromium',
-  args: [
-    '--headless=new',
-    '--no-sandbox',
-    '--disable-gpu',
-    '--use-angle=swiftshader',
-    '--enable-unsafe-swiftshader',
-    '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1',
-    '--component-updater=url-source=http://127.0.0.1:9',
-  ],
-});
+const browser = await launchChromium();
 const problems = [];
 try {
   for (const [name, width, height] of [

@@ -23,23 +23,13 @@
 // fails 21 near cases with the origin inside or on the sphere, is taught on the page itself).
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { launchChromium } from '../../../scripts/chromium.mjs';
 
 const here = new URL('.', import.meta.url);
 // RAYHIT_GLSL: another kernel file, e.g. a deliberately broken copy to see these tests fail.
 const glslPath = process.env.RAYHIT_GLSL ?? fileURLToPath(new URL('../rayhit.glsl', here));
 const vectorsPath = process.argv[2] ?? fileURLToPath(new URL('../../../vectors/rayhit-vectors.json', here));
 const verbose = process.env.VERBOSE === '1';
-
-export const CHROMIUM_ARGS = [
-  '--headless=new',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1',
-  '--component-updater=url-source=http://127.0.0.1:9',
-];
 
 /** JSON numbers, or the strings "NaN", "Infinity", "-Infinity". */
 function num(v, what) {
@@ -247,7 +237,7 @@ async function main() {
   // The kernel id sits in slot 3 as an integer, not as float bits.
   jobs.forEach((j, i) => (bits[i * 16 + 3] = j.kernel));
 
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  const browser = await launchChromium();
   let result;
   try {
     const page = await browser.newPage();
