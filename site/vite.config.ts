@@ -2,8 +2,39 @@ import { defineConfig, type Plugin } from 'vite';
 import { svelte } from '@sveltejs/vite-plugin-svelte';
 import { fileURLToPath } from 'node:url';
 import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { dirname, join } from 'node:path';
 
 const repoRoot = fileURLToPath(new URL('..', import.meta.url));
+const require = createRequire(import.meta.url);
+
+// KaTeX ships its TypeScript sources beside the prebuilt bundle. Built from them, with the page's
+// code, the bundler drops what the page never calls and shares its helpers: 2.6 KB less gzip
+// in the first chunk than the prebuilt katex.mjs (measured; same KaTeX version, same output).
+const katexDir = dirname(require.resolve('katex/package.json'));
+const katexSource = join(katexDir, 'katex.ts');
+
+/** Gives KaTeX's sources the one build-time constant its own build defines (its version). */
+function katexFromSource(): Plugin {
+  const version = (
+    JSON.parse(readFileSync(join(katexDir, 'package.json'), 'utf8')) as {
+      version: string;
+    }
+  ).version;
+  return {
+    name: 'rayhit-katex-from-source',
+    transform: {
+      filter: { id: /katex[\\/]katex\.ts$/ },
+      handler(code, id) {
+        if (id !== katexSource) return null;
+        const use = 'const version = __VERSION__;';
+        // A KaTeX whose entry reads it elsewhere fails the build, not the page.
+        if (!code.includes(use)) this.error(`${id}: no \`${use}\` to define`);
+        return code.replace(use, `const version = ${JSON.stringify(version)};`);
+      },
+    },
+  };
+}
 
 // The dev server injects inline styles and scripts for hot reload, which the page's strict CSP
 // forbids; the CSP is enforced in the built page only (and checked there by the browser tests).
@@ -81,10 +112,17 @@ function vectorStats(): Plugin {
 export default defineConfig({
   root: fileURLToPath(new URL('.', import.meta.url)),
   base: './',
-  plugins: [svelte(), devWithoutCsp(), vectorStats()],
+  plugins: [svelte(), devWithoutCsp(), vectorStats(), katexFromSource()],
   resolve: {
     // One source of truth: the page compiles the library's sources directly.
-    alias: { rayhit: fileURLToPath(new URL('../packages/rayhit/src/index.ts', import.meta.url)) },
+    alias: [
+      {
+        find: 'rayhit',
+        replacement: fileURLToPath(new URL('../packages/rayhit/src/index.ts', import.meta.url)),
+      },
+      // Only the bare specifier: `katex/dist/katex.min.css` stays the package's file.
+      { find: /^katex$/, replacement: katexSource },
+    ],
   },
   build: {
     // RAYHIT_DIST (relative to site/) lets parallel builds of one checkout not overwrite each other.
@@ -97,6 +135,22 @@ export default defineConfig({
     chunkSizeWarningLimit: 1200,
     // Every browser the page supports (ES2022) has <link rel=modulepreload>: no polyfill.
     modulePreload: { polyfill: false },
+    rolldownOptions: {
+      treeshake: {
+        // Svelte's package declares no `sideEffects`, so every runtime module the barrel
+        // `svelte/internal/client` imports counted as run by the first chunk, and a binding only
+        // a later section uses (the code section's <select>) landed in it. Its modules only
+        // declare (checked: no top-level statement but declarations, symbols, maps and sets),
+        // except the flags and the version stamp, which act on import.
+        moduleSideEffects: [
+          {
+            test: /[\\/]svelte[\\/]src[\\/]internal[\\/](flags[\\/]|disclose-version)/,
+            sideEffects: true,
+          },
+          { test: /[\\/]svelte[\\/]src[\\/]/, sideEffects: false },
+        ],
+      },
+    },
   },
   // `?raw` imports read ../ports and ../vectors; allow the whole repository.
   server: { fs: { allow: [repoRoot] } },
