@@ -87,7 +87,9 @@ macro_rules! impl_float {
             }
             #[inline]
             fn is_finite(self) -> bool {
-                <$t>::is_finite(self)
+                // x − x is 0 for every finite x and NaN for ±∞ or NaN: one subtraction and one
+                // compare on the float unit, where `is_finite` becomes integer bit tests.
+                self - self == 0.0
             }
             #[inline]
             fn is_nan(self) -> bool {
@@ -95,7 +97,8 @@ macro_rules! impl_float {
             }
             #[inline]
             fn max(self, other: Self) -> Self {
-                if self >= other { self } else { other }
+                // This operand order is exactly x86's maxsd/maxss (one instruction).
+                if other > self { other } else { self }
             }
             #[inline]
             fn exponent(self) -> i32 {
@@ -251,6 +254,28 @@ mod tests {
         assert_eq!(Float::abs(f32::NEG_INFINITY), f32::INFINITY);
         assert_eq!(Float::max(-1.0f64, 3.0), 3.0);
         assert_eq!(Float::max(3.0f32, -1.0), 3.0);
+    }
+
+    #[test]
+    fn is_finite_agrees_with_core_on_every_class() {
+        let xs = [
+            0.0,
+            -0.0,
+            1.5,
+            -f64::MAX,
+            f64::MIN_POSITIVE,
+            5e-324,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        for x in xs {
+            assert_eq!(Float::is_finite(x), x.is_finite(), "{x:e}");
+            let y = x as f32;
+            assert_eq!(Float::is_finite(y), y.is_finite(), "{y:e}");
+        }
+        assert!(Float::is_finite(f32::MAX) && Float::is_finite(1e-45f32));
+        assert!(!Float::is_finite(-f64::NAN));
     }
 
     #[test]
