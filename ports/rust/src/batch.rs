@@ -3,8 +3,8 @@
 
 use core::fmt;
 
-use crate::plane::plane_kernel;
-use crate::sphere::sphere_kernel;
+use crate::plane::{PlaneHit, PlaneScene, plane_kernel};
+use crate::sphere::{SphereHit, SphereScene, sphere_kernel};
 use crate::{Float, Plane, Range, Ray, Reason, Sphere, Vec3};
 
 /// Rays as a structure of arrays: ray `i` is origin `(ox[i], oy[i], oz[i])`, direction
@@ -84,13 +84,33 @@ impl<F: Float> RayBatch<'_, F> {
     }
 }
 
-/// Runs `kernel` (a hit's t, or the miss reason) on every ray, writing t and the code;
-/// returns the number of hits.
+/// A kernel's hit as a batch keeps it: its t.
+trait BatchHit<F> {
+    fn t(&self) -> F;
+}
+
+impl<F: Copy> BatchHit<F> for SphereHit<F> {
+    #[inline]
+    fn t(&self) -> F {
+        self.t
+    }
+}
+
+impl<F: Copy> BatchHit<F> for PlaneHit<F> {
+    #[inline]
+    fn t(&self) -> F {
+        self.t
+    }
+}
+
+/// Runs `kernel` (a hit, or the miss reason) on every ray, writing t and the code; returns
+/// the number of hits. The kernel's whole answer reaches the loop: narrowed to a
+/// `Result<f32, Reason>` first, it was packed into one integer and unpacked again per ray.
 #[inline]
-fn run<F: Float>(
+fn run<F: Float, H: BatchHit<F>>(
     rays: &RayBatch<'_, F>,
     out: &mut BatchOut<'_, F>,
-    kernel: impl Fn(Ray<F>) -> Result<F, Reason>,
+    kernel: impl Fn(Ray<F>) -> Result<H, Reason>,
 ) -> Result<usize, BatchLengthError> {
     let n = rays.checked_len(out)?;
     // Every slice cut to exactly n: the compiler then proves each index in bounds once, and the
@@ -105,9 +125,9 @@ fn run<F: Float>(
             Vec3::new(dx[i], dy[i], dz[i]),
         );
         (out_t[i], out_code[i]) = match kernel(ray) {
-            Ok(t) => {
+            Ok(hit) => {
                 hits += 1;
-                (t, 0)
+                (hit.t(), 0)
             }
             Err(reason) => (F::NAN, reason.code()), // no hit has this t
         };
@@ -137,9 +157,11 @@ pub fn intersect_sphere_batch<F: Float>(
     range: Range<F>,
     mut out: BatchOut<'_, F>,
 ) -> Result<usize, BatchLengthError> {
-    run(rays, &mut out, |ray| {
-        sphere_kernel(ray, sphere, range).map(|hit| hit.t)
-    })
+    // The sphere and the range are checked once; a bad one makes every ray invalid input.
+    match SphereScene::new(sphere, range) {
+        Ok(scene) => run(rays, &mut out, |ray| sphere_kernel(ray, scene)),
+        Err(reason) => run(rays, &mut out, |_| Err::<SphereHit<F>, _>(reason)),
+    }
 }
 
 /// [`intersect_ray_plane`](crate::intersect_ray_plane) for every ray of the batch, as [`intersect_sphere_batch`].
@@ -149,7 +171,8 @@ pub fn intersect_plane_batch<F: Float>(
     range: Range<F>,
     mut out: BatchOut<'_, F>,
 ) -> Result<usize, BatchLengthError> {
-    run(rays, &mut out, |ray| {
-        plane_kernel(ray, plane, range).map(|hit| hit.t)
-    })
+    match PlaneScene::new(plane, range) {
+        Ok(scene) => run(rays, &mut out, |ray| plane_kernel(ray, scene)),
+        Err(reason) => run(rays, &mut out, |_| Err::<PlaneHit<F>, _>(reason)),
+    }
 }

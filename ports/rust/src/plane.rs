@@ -41,7 +41,7 @@ pub fn intersect_ray_plane<F: Float>(
     plane: Plane<F>,
     range: Range<F>,
 ) -> Intersection<F> {
-    match plane_kernel(ray, plane, range) {
+    match PlaneScene::new(plane, range).and_then(|scene| plane_kernel(ray, scene)) {
         Ok(hit) => Intersection::Hit {
             t: hit.t,
             point: hit.point,
@@ -62,21 +62,45 @@ pub(crate) struct PlaneHit<F> {
     pub denom: F,
 }
 
+/// A plane and a range that passed validation, with the normal at its working scale: a batch
+/// does this once, not once per ray.
+#[derive(Clone, Copy)]
+pub(crate) struct PlaneScene<F> {
+    point: Vec3<F>,
+    /// The normal rescaled near 1 if it is far from it; its scale cancels in the quotient.
+    n: Vec3<F>,
+    range: Range<F>,
+}
+
+impl<F: Float> PlaneScene<F> {
+    /// The scene, or `InvalidInput` if the plane or the range is invalid.
+    #[inline]
+    pub(crate) fn new(plane: Plane<F>, range: Range<F>) -> Result<Self, Reason> {
+        if plane.validate().is_err() || range.validate().is_err() {
+            return Err(Reason::InvalidInput);
+        }
+        Ok(Self {
+            point: plane.point,
+            n: tame(plane.normal).0,
+            range,
+        })
+    }
+}
+
 /// The one ray–plane kernel: [`intersect_ray_plane`] and the batch are built on it. The unit
 /// normal (a square root and three divisions) is the caller's, so a batch keeping only t
 /// never computes it per ray.
 #[inline]
 pub(crate) fn plane_kernel<F: Float>(
     ray: Ray<F>,
-    plane: Plane<F>,
-    range: Range<F>,
+    scene: PlaneScene<F>,
 ) -> Result<PlaneHit<F>, Reason> {
-    if ray.validate().is_err() || plane.validate().is_err() || range.validate().is_err() {
+    let PlaneScene { point, n, range } = scene;
+    if ray.validate().is_err() {
         return Err(Reason::InvalidInput);
     }
-    let (w, e_w) = difference(plane.point, ray.origin);
+    let (w, e_w) = difference(point, ray.origin);
     // n's scale cancels in the quotient; D's and (P₀ − O)'s come back through 2^(e_w − e_d).
-    let (n, _) = tame(plane.normal);
     let (d, e_d) = tame(ray.direction);
     let (w, e_w2) = tame(w);
     let denom = n.dot(d);

@@ -45,7 +45,7 @@ pub fn intersect_ray_sphere<F: Float>(
     sphere: Sphere<F>,
     range: Range<F>,
 ) -> Intersection<F> {
-    match sphere_kernel(ray, sphere, range) {
+    match SphereScene::new(sphere, range).and_then(|scene| sphere_kernel(ray, scene)) {
         Ok(hit) => {
             // Hit − C = h + (±√Δ'/a)·D, both at the sphere's own scale: unlike L + t·D, this
             // does not cancel when the sphere is tiny next to its distance.
@@ -77,16 +77,34 @@ pub(crate) struct SphereHit<F> {
     pub signed_root: F,
 }
 
+/// A sphere and a range that passed validation: a batch checks them once, not once per ray.
+#[derive(Clone, Copy)]
+pub(crate) struct SphereScene<F> {
+    sphere: Sphere<F>,
+    range: Range<F>,
+}
+
+impl<F: Float> SphereScene<F> {
+    /// The scene, or `InvalidInput` if the sphere or the range is invalid.
+    #[inline]
+    pub(crate) fn new(sphere: Sphere<F>, range: Range<F>) -> Result<Self, Reason> {
+        if sphere.validate().is_err() || range.validate().is_err() {
+            return Err(Reason::InvalidInput);
+        }
+        Ok(Self { sphere, range })
+    }
+}
+
 /// The one ray–sphere kernel: [`intersect_ray_sphere`] and the batch are built on it. It
 /// leaves the normal's square root and divisions to the caller, so a batch that keeps only t
 /// never computes them, whether or not the compiler inlines it.
 #[inline]
 pub(crate) fn sphere_kernel<F: Float>(
     ray: Ray<F>,
-    sphere: Sphere<F>,
-    range: Range<F>,
+    scene: SphereScene<F>,
 ) -> Result<SphereHit<F>, Reason> {
-    if ray.validate().is_err() || sphere.validate().is_err() || range.validate().is_err() {
+    let SphereScene { sphere, range } = scene;
+    if ray.validate().is_err() {
         return Err(Reason::InvalidInput);
     }
     // |D|∞ and max(|L|∞, r) outside 2^±(MAX_EXP/5) are rescaled to near 1 by exact powers of

@@ -682,6 +682,64 @@ both!(batch_kernels_match_the_single_ray_kernels, {
     }
 });
 
+both!(
+    batch_with_an_invalid_sphere_plane_or_range_marks_every_ray_invalid,
+    {
+        // The batch checks the primitive and the range once, before the loop: each ray must still
+        // get what the single-ray kernel says, invalid-input, even a ray that is itself valid.
+        let (ox, oy, oz) = (
+            [0., 0.].map(F::from_f64),
+            [0., 0.].map(F::from_f64),
+            [-5., 5.].map(F::from_f64),
+        );
+        let (dx, dy, dz) = (
+            [0., 0.].map(F::from_f64),
+            [0., 1.].map(F::from_f64),
+            [1., 0.].map(F::from_f64),
+        );
+        let rays = rayhit::RayBatch {
+            ox: &ox,
+            oy: &oy,
+            oz: &oz,
+            dx: &dx,
+            dy: &dy,
+            dz: &dz,
+        };
+        let good_range = all::<F>();
+        let bad_range = Range::new(F::ONE, F::ZERO);
+        let spheres = [
+            sphere::<F>([0., 0., 0.], 0.),
+            sphere::<F>([f64::INFINITY, 0., 0.], 1.),
+            sphere::<F>([0., 0., 0.], 1.),
+        ];
+        let planes = [
+            plane::<F>([0., 0., 1.], [0., 0., 0.]),
+            plane::<F>([0., f64::NAN, 1.], [0., 0., 1.]),
+            plane::<F>([0., 0., 1.], [0., 0., 1.]),
+        ];
+        for k in 0..3 {
+            let range = if k == 2 { bad_range } else { good_range };
+            for primitive in ["sphere", "plane"] {
+                let (mut t, mut code) = ([F::ZERO; 2], [9u8; 2]);
+                let out = rayhit::BatchOut {
+                    t: &mut t,
+                    code: &mut code,
+                };
+                let hits = match primitive {
+                    "sphere" => rayhit::intersect_sphere_batch(&rays, spheres[k], range, out),
+                    _ => rayhit::intersect_plane_batch(&rays, planes[k], range, out),
+                };
+                assert_eq!(hits, Ok(0), "{primitive} scene {k}");
+                assert_eq!(code, [6, 6], "{primitive} scene {k}");
+                assert!(
+                    t.iter().all(|t| t.is_nan()),
+                    "{primitive} scene {k}: a miss writes NaN"
+                );
+            }
+        }
+    }
+);
+
 #[test]
 fn batch_rejects_mismatched_lengths_and_writes_nothing() {
     let (a3, a2) = ([0.0f64; 3], [0.0f64; 2]);
