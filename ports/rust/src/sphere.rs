@@ -145,7 +145,10 @@ pub(crate) fn sphere_kernel<F: Float>(
         (F::ZERO, F::ZERO)
     } else {
         let (x, y) = (q / a, c / q);
-        if x <= y { (x, y) } else { (y, x) }
+        // Ordered by a min and a max (minsd, maxsd: two independent compares, where one shared
+        // compare became a mask-and-blend swap on the critical path). Neither is NaN; on a tie
+        // both are x, which the range tests below cannot tell from (x, y), ±0 included.
+        (if y < x { y } else { x }, if x < y { y } else { x })
     };
 
     let shift = e_s - e_d;
