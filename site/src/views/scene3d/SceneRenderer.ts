@@ -12,9 +12,9 @@ import {
   BufferGeometry,
   Group,
   HemisphereLight,
+  InstancedMesh,
   LineBasicMaterial,
   LineSegments,
-  Matrix4,
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
@@ -27,8 +27,8 @@ import {
   Vector2,
   Vector3,
   WebGLRenderer,
+  Object3D,
   type Material,
-  type Object3D,
 } from 'three';
 import type { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { V3, ViewModel } from '../types';
@@ -94,6 +94,12 @@ export interface RenderReport {
 
 const FOV = 40;
 const UP = new Vector3(0, 1, 0);
+/** niceTicks(lo, hi, 8) gives at most 10 ticks; more are not drawn. */
+const MAX_TICKS = 12;
+/** Seven handle kinds exist (O, D, P₀, n, C, r, the probe). */
+const MAX_HANDLES = 8;
+/** A tick bar's thickness (px at the orbit target), as the tubes'. */
+const TICK_PX = 1.6;
 
 export class SceneRenderer {
   readonly renderer: WebGLRenderer;
@@ -113,6 +119,27 @@ export class SceneRenderer {
   private readonly content = new Group();
   private readonly handleGroup = new Group();
   private readonly geo: ReturnType<typeof sceneGeometry>;
+  /** Meshes reused by every rebuild, taken in build order (a change allocates no objects). */
+  private readonly pool = new MeshPool();
+  /** The primitives' own objects, kept across rebuilds (only their transforms change). */
+  private readonly planeSurf: Mesh;
+  private readonly planeGrid: LineSegments;
+  private readonly sphereGroup = new Group();
+  private readonly sphereSurf: Mesh;
+  private readonly sphereWire: LineSegments;
+  /**
+   * The t axis's tick bars as one instanced mesh: one draw call instead of one per tick (each
+   * call costs ~0.1–0.2 ms in software WebGL and ~20 µs of three.js on any machine).
+   */
+  private readonly tickBars: InstancedMesh;
+  /** Each tick bar's ends (view units); its thickness is set per render, like the tubes'. */
+  private tickEnds: Array<{ p: V3; q: V3 }> = [];
+  /** Handle halos and cores: two instanced meshes (two draw calls) for every handle. */
+  private readonly halos: InstancedMesh;
+  private readonly cores: InstancedMesh;
+  /** Composes instance matrices (never shared beyond one call). */
+  private readonly scratch = new Object3D();
+  private readonly colours = new Map<string, Color>();
   private readonly mats = new Map<string, Material>();
   /** Dashed tubes' shapes by dash count. */
   private readonly dashes = new Map<number, BufferGeometry>();
@@ -138,7 +165,6 @@ export class SceneRenderer {
   private tubes: Array<{ obj: Object3D; px: number }> = [];
   private labels: LabelSpec[] = [];
   private handleLabels: LabelSpec[] = [];
-  private handleMeshes = new Map<HandleId, { core: Mesh; halo: Mesh }>();
   /** The handles, their points in view units (see project, pointerRay, toWorld). */
   handles: Handle[] = [];
   hovered: HandleId | null = null;
@@ -172,6 +198,36 @@ export class SceneRenderer {
     const sun = new DirectionalLight(0xffffff, 1.6);
     sun.position.set(3, 5, 4);
     this.scene.add(sun, this.content, this.handleGroup);
+
+    this.planeSurf = new Mesh(this.geo.square, this.mat('basic', TERM_COLOURS.P0, 0.1));
+    this.planeGrid = new LineSegments(this.geo.grid, this.mat('line', TERM_COLOURS.P0, 0.45));
+    this.sphereSurf = new Mesh(this.geo.sphere, this.mat('lambert', TERM_COLOURS.C, 0.22));
+    this.sphereWire = new LineSegments(this.geo.wire, this.mat('line', TERM_COLOURS.C, 0.5));
+    for (const m of [this.planeSurf, this.planeGrid, this.sphereSurf, this.sphereWire])
+      m.renderOrder = 1;
+    this.sphereGroup.matrixAutoUpdate = false;
+    this.sphereGroup.add(this.sphereSurf, this.sphereWire);
+
+    this.tickBars = new InstancedMesh(
+      this.geo.cyl,
+      this.mat('basic', STATE_COLOURS.ray),
+      MAX_TICKS,
+    );
+    // Instances move every render: no bounding sphere to keep current (the bars are tiny).
+    this.tickBars.frustumCulled = false;
+    // White materials: each instance's colour is its own (instanceColor multiplies it).
+    this.halos = new InstancedMesh(this.geo.ball, this.mat('overlay', '#ffffff'), MAX_HANDLES);
+    this.cores = new InstancedMesh(this.geo.ball, this.mat('overlay', '#ffffff'), MAX_HANDLES);
+    const white = new Color(0xffffff);
+    for (const m of [this.halos, this.cores]) {
+      m.frustumCulled = false;
+      m.count = 0;
+      // Set before the first render, so the shader is compiled with per-instance colours.
+      for (let i = 0; i < MAX_HANDLES; i++) m.setColorAt(i, white);
+      this.handleGroup.add(m);
+    }
+    this.halos.renderOrder = 9;
+    this.cores.renderOrder = 10;
   }
 
   /** Orbiting on or off (off while a handle is dragged); kept until the controls arrive. */
@@ -318,6 +374,7 @@ export class SceneRenderer {
       obj.scale.x = r;
       obj.scale.z = r;
     }
+    this.placeTickBars(TICK_PX * tubeScale);
     this.renderer.render(this.scene, this.camera);
     // Handle labels first (they never move), then markers, notes and ticks: the later ones
     // step around the earlier ones.
@@ -370,6 +427,9 @@ export class SceneRenderer {
     this.controls?.dispose();
     this.content.clear();
     this.handleGroup.clear();
+    this.tickBars.dispose();
+    this.halos.dispose();
+    this.cores.dispose();
     for (const g of Object.values(this.geo)) g.dispose();
     for (const g of this.dashes.values()) g.dispose();
     for (const m of this.mats.values()) m.dispose();
@@ -439,7 +499,7 @@ export class SceneRenderer {
     const l = len(d);
     const u = normalize(d);
     if (!u || !(l > 0) || !isFiniteV(p)) return null;
-    const m = new Mesh(
+    const m = this.pool.take(
       shape,
       overlay ? this.mat('overlay', colour) : this.mat('basic', colour, opacity),
     );
@@ -475,7 +535,7 @@ export class SceneRenderer {
     const neck = add(p, scale(u, l * 0.8));
     if (dashedShaft) this.dashed(p, neck, colour, 2.4, 6, overlay);
     else this.tube(p, neck, colour, 3, 1, overlay);
-    const head = new Mesh(this.geo.cone, this.mat(overlay ? 'overlay' : 'basic', colour));
+    const head = this.pool.take(this.geo.cone, this.mat(overlay ? 'overlay' : 'basic', colour));
     if (overlay) head.renderOrder = 6;
     const hl = l * 0.2;
     head.position.set(neck.x + (u.x * hl) / 2, neck.y + (u.y * hl) / 2, neck.z + (u.z * hl) / 2);
@@ -487,7 +547,7 @@ export class SceneRenderer {
   /** A ball of a fixed pixel diameter. */
   private dot(p: V3, colour: string, px: number, overlay = false): Mesh | null {
     if (!isFiniteV(p)) return null;
-    const m = new Mesh(this.geo.ball, this.mat(overlay ? 'overlay' : 'basic', colour));
+    const m = this.pool.take(this.geo.ball, this.mat(overlay ? 'overlay' : 'basic', colour));
     m.position.set(p.x, p.y, p.z);
     if (overlay) m.renderOrder = 7;
     this.content.add(m);
@@ -500,8 +560,10 @@ export class SceneRenderer {
     const model = this.view;
     if (!world || !model) return;
     this.content.clear();
+    this.pool.reset();
     this.screenSized = [];
     this.tubes = [];
+    this.tickEnds = [];
     this.labels = [];
     const b = this.viewBounds;
     const o = model.origin;
@@ -547,6 +609,8 @@ export class SceneRenderer {
       // Ticks need t values at both ends of the drawn ray.
       if (Number.isFinite(tBack) && Number.isFinite(tFar))
         this.buildTicks(model, u, at, -tBack, tFar, b);
+      this.tickBars.count = this.tickEnds.length;
+      if (this.tickEnds.length > 0) this.content.add(this.tickBars);
     }
 
     // Hits and roots with their normals; a 'miss' marker's normal is a wrong one (dashed, red).
@@ -615,7 +679,8 @@ export class SceneRenderer {
       model.markers.some((m) => Math.abs(m.t - t) < step * 0.3);
     ticks.forEach((t, i) => {
       const p = at(t);
-      this.tube(add(p, scale(perp, -h)), add(p, scale(perp, h)), STATE_COLOURS.ray, 1.6);
+      if (isFiniteV(p) && this.tickEnds.length < MAX_TICKS)
+        this.tickEnds.push({ p: add(p, scale(perp, -h)), q: add(p, scale(perp, h)) });
       if (t !== 0 && !nearMarker(t))
         this.labels.push({
           text: `t=${labels[i]}`,
@@ -632,21 +697,16 @@ export class SceneRenderer {
     const n = normalize(plane.normal);
     if (!n || !isFiniteV(plane.point)) return;
     const hit = model.markers.find((m) => m.kind === 'hit');
-    const group = new Group();
     // Centred on the hit, large enough to hold P₀ as well.
     const centre = hit && isFiniteV(hit.point) ? hit.point : plane.point;
     const hs = Math.max(b.radius * 0.8, len(sub(plane.point, centre)) * 1.2);
     const q = new Quaternion().setFromUnitVectors(new Vector3(0, 0, 1), new Vector3(n.x, n.y, n.z));
-    const surf = new Mesh(this.geo.square, this.mat('basic', TERM_COLOURS.P0, 0.1));
-    const grid = new LineSegments(this.geo.grid, this.mat('line', TERM_COLOURS.P0, 0.45));
-    for (const m of [surf, grid]) {
+    for (const m of [this.planeSurf, this.planeGrid]) {
       m.position.set(centre.x, centre.y, centre.z);
       m.quaternion.copy(q);
       m.scale.setScalar(hs);
-      m.renderOrder = 1;
-      group.add(m);
+      this.content.add(m);
     }
-    this.content.add(group);
     this.arrow(plane.point, n, normalLength(b), TERM_COLOURS.n);
     this.dot(plane.point, TERM_COLOURS.P0, 8);
     this.labels.push({
@@ -662,18 +722,13 @@ export class SceneRenderer {
   private buildSphere(model: ViewModel): void {
     const s = model.sphere;
     if (!s || !isFiniteV(s.center) || !(s.radius > 0) || !Number.isFinite(s.radius)) return;
-    const group = new Group();
-    if (model.matrix) {
-      group.matrixAutoUpdate = false;
-      group.matrix.copy(new Matrix4().fromArray([...model.matrix]));
-    }
-    const surf = new Mesh(this.geo.sphere, this.mat('lambert', TERM_COLOURS.C, 0.22));
-    const wire = new LineSegments(this.geo.wire, this.mat('line', TERM_COLOURS.C, 0.5));
-    for (const m of [surf, wire]) {
+    const group = this.sphereGroup;
+    if (model.matrix) group.matrix.fromArray(model.matrix);
+    else group.matrix.identity();
+    group.matrixWorldNeedsUpdate = true;
+    for (const m of [this.sphereSurf, this.sphereWire]) {
       m.position.set(s.center.x, s.center.y, s.center.z);
       m.scale.setScalar(s.radius);
-      m.renderOrder = 1;
-      group.add(m);
     }
     this.content.add(group);
     if (!model.matrix) this.dot(s.center, TERM_COLOURS.C, 8);
@@ -715,20 +770,28 @@ export class SceneRenderer {
   }
 
   private buildHandles(): void {
-    this.handleGroup.clear();
-    this.handleMeshes.clear();
     this.handles = [];
     if (!this.view) return;
     const right = this.cameraAxes().right;
     this.handles = handlesFor(this.view, this.viewBounds, right);
-    for (const h of this.handles) {
-      const halo = new Mesh(this.geo.ball, this.mat('overlay', PAGE_BACKGROUND));
-      const core = new Mesh(this.geo.ball, this.mat('overlay', TERM_COLOURS[h.term]));
-      halo.renderOrder = 9;
-      core.renderOrder = 10;
-      this.handleGroup.add(halo, core);
-      this.handleMeshes.set(h.id, { core, halo });
-    }
+  }
+
+  /** Sets each tick bar's instance: from its ends, `r` (view units) thick. */
+  private placeTickBars(r: number): void {
+    const bars = this.tickBars;
+    this.tickEnds.forEach(({ p, q }, i) => {
+      const d = sub(q, p);
+      const l = len(d);
+      const u = normalize(d);
+      const ok = u !== null && l > 0 && Number.isFinite(r) && r > 0;
+      this.scratch.position.set(p.x + d.x / 2, p.y + d.y / 2, p.z + d.z / 2);
+      if (u) this.scratch.quaternion.setFromUnitVectors(UP, new Vector3(u.x, u.y, u.z));
+      // A bar that cannot be drawn is scaled to nothing rather than left where it was.
+      this.scratch.scale.set(ok ? r : 0, ok ? l : 0, ok ? r : 0);
+      this.scratch.updateMatrix();
+      bars.setMatrixAt(i, this.scratch.matrix);
+    });
+    bars.instanceMatrix.needsUpdate = true;
   }
 
   /** Places handles from the model and the camera (the radius handle sits on the outline). */
@@ -739,17 +802,23 @@ export class SceneRenderer {
     const camPos = this.camera.position;
     const wpp = (2 * Math.tan(((FOV / 2) * Math.PI) / 180)) / this.height;
     this.handleLabels = [];
-    for (const h of this.handles) {
-      const m = this.handleMeshes.get(h.id);
-      if (!m) continue;
+    const n = Math.min(this.handles.length, MAX_HANDLES);
+    this.halos.count = n;
+    this.cores.count = n;
+    for (let i = 0; i < n; i++) {
+      const h = this.handles[i]!;
       const active = h.id === this.selected || h.id === this.hovered;
-      const dist = camPos.distanceTo(new Vector3(h.point.x, h.point.y, h.point.z));
-      const r = (active ? 9 : 7) * wpp * dist;
-      m.core.position.set(h.point.x, h.point.y, h.point.z);
-      m.halo.position.copy(m.core.position);
-      m.core.scale.setScalar(r);
-      m.halo.scale.setScalar(r * (active ? 1.55 : 1.35));
-      m.halo.material = this.mat('overlay', active ? TERM_COLOURS.O : PAGE_BACKGROUND);
+      this.scratch.position.set(h.point.x, h.point.y, h.point.z);
+      this.scratch.quaternion.identity();
+      const r = (active ? 9 : 7) * wpp * camPos.distanceTo(this.scratch.position);
+      this.scratch.scale.setScalar(r);
+      this.scratch.updateMatrix();
+      this.cores.setMatrixAt(i, this.scratch.matrix);
+      this.cores.setColorAt(i, this.colourOf(TERM_COLOURS[h.term]));
+      this.scratch.scale.setScalar(r * (active ? 1.55 : 1.35));
+      this.scratch.updateMatrix();
+      this.halos.setMatrixAt(i, this.scratch.matrix);
+      this.halos.setColorAt(i, this.colourOf(active ? TERM_COLOURS.O : PAGE_BACKGROUND));
       this.handleLabels.push({
         text: h.label,
         anchor: h.point,
@@ -758,6 +827,48 @@ export class SceneRenderer {
         handle: h.id,
       });
     }
+    for (const m of [this.halos, this.cores]) {
+      m.instanceMatrix.needsUpdate = true;
+      if (m.instanceColor) m.instanceColor.needsUpdate = true;
+    }
+  }
+
+  /** A palette colour as a three.js Color (linear), made once per colour. */
+  private colourOf(hex: string): Color {
+    let c = this.colours.get(hex);
+    if (!c) {
+      c = new Color(hexToInt(hex));
+      this.colours.set(hex, c);
+    }
+    return c;
+  }
+}
+
+/** Hands out meshes in the order asked for, reusing the previous build's (see reset). */
+class MeshPool {
+  private readonly meshes: Mesh[] = [];
+  private used = 0;
+
+  /** Every mesh is free again: the next build takes them from the first. */
+  reset(): void {
+    this.used = 0;
+  }
+
+  /** A mesh of `geometry` and `material` at the origin, unscaled, in the default render order. */
+  take(geometry: BufferGeometry, material: Material): Mesh {
+    let m = this.meshes[this.used];
+    if (!m) {
+      m = new Mesh();
+      this.meshes.push(m);
+    }
+    this.used++;
+    m.geometry = geometry;
+    m.material = material;
+    m.position.set(0, 0, 0);
+    m.quaternion.identity();
+    m.scale.set(1, 1, 1);
+    m.renderOrder = 0;
+    return m;
   }
 }
 
