@@ -38,7 +38,9 @@ impl<F: Float> Vec3<F> {
     /// Every component is finite (no `NaN`, no infinity).
     #[inline]
     pub fn is_finite(self) -> bool {
-        self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
+        // Each x − x is 0 when x is finite and NaN otherwise, and a NaN survives the sum: one
+        // compare and branch for the vector instead of three.
+        (self.x - self.x) + (self.y - self.y) + (self.z - self.z) == F::ZERO
     }
 
     /// Every component is zero.
@@ -132,6 +134,22 @@ impl<F: Float> From<Vec3<F>> for [F; 3] {
 mod tests {
     use super::Vec3;
     use crate::Float;
+
+    #[test]
+    fn is_finite_is_false_for_any_infinite_or_nan_component() {
+        let specials = [f64::INFINITY, f64::NEG_INFINITY, f64::NAN];
+        for k in 0..3 {
+            for &bad in &specials {
+                let mut c = [1.0, -f64::MAX, 5e-324];
+                c[k] = bad;
+                assert!(!Vec3::from(c).is_finite(), "{c:?}");
+                assert!(!Vec3::from(c.map(|x| x as f32)).is_finite(), "{c:?} as f32");
+            }
+        }
+        assert!(Vec3::new(f64::MAX, -f64::MAX, -0.0).is_finite());
+        assert!(Vec3::new(f32::MAX, 1e-45, 0.0).is_finite());
+        assert!(!Vec3::new(f64::INFINITY, f64::NEG_INFINITY, 0.0).is_finite());
+    }
 
     #[test]
     fn length_and_normalized_survive_extreme_magnitudes() {
