@@ -37,6 +37,7 @@ impl<F: Float> Vec3<F> {
 
     /// Every component is finite (no `NaN`, no infinity).
     #[inline]
+    #[expect(clippy::eq_op, reason = "x − x is the test")]
     pub fn is_finite(self) -> bool {
         // Each x − x is 0 when x is finite and NaN otherwise, and a NaN survives the sum: one
         // compare and branch for the vector instead of three.
