@@ -140,11 +140,12 @@ export default defineConfig({
         // Svelte's package declares no `sideEffects`, so every runtime module the barrel
         // `svelte/internal/client` imports counted as run by the first chunk, and a binding only
         // a later section uses (the code section's <select>) landed in it. Its modules only
-        // declare (checked: no top-level statement but declarations, symbols, maps and sets),
-        // except the flags and the version stamp, which act on import.
+        // declare (checked with a parse of svelte/src: no other top-level statement), except the
+        // ones that act on import: the flags, the version stamp and init-operations (Svelte's
+        // DOM setup, which the compiled components import for that alone).
         moduleSideEffects: [
           {
-            test: /[\\/]svelte[\\/]src[\\/]internal[\\/](flags[\\/]|disclose-version)/,
+            test: /[\\/]svelte[\\/]src[\\/]internal[\\/](flags[\\/]|disclose-version|init-operations)/,
             sideEffects: true,
           },
           { test: /[\\/]svelte[\\/]src[\\/]/, sideEffects: false },
