@@ -55,11 +55,10 @@
 </script>
 
 <script lang="ts">
-  // Renders one TeX string with KaTeX into this element (katex.render builds DOM nodes; no
-  // innerHTML). Re-renders only when the string changes, patching the changed nodes in place;
-  // off screen, after the paint.
-  import katex from 'katex';
-  import { patchChildren } from './patchDom';
+  // Renders one TeX string with KaTeX into this element (DOM nodes from KaTeX's tree; no
+  // innerHTML). Re-renders only when the string changes, replacing only the nodes whose part of
+  // the formula changed (texDom.ts); off screen, after the paint.
+  import { typesetInto, type TexNode } from './texDom';
 
   let {
     tex,
@@ -77,6 +76,8 @@
 
   let el: HTMLElement | undefined = $state();
   let rendered: string | null = null;
+  /** The KaTeX tree the element's content was built from (null: not built from one). */
+  let built: TexNode | null = null;
   let failed = $state(false);
   // A formula wider than its line scrolls; a scrollable region must be reachable by keyboard.
   let scrolls = $state(false);
@@ -89,22 +90,25 @@
     if (tex === rendered) return;
     rendered = tex;
     try {
-      // A formula shown before is built aside and patched in: only what changed is redone.
-      const into = target.firstChild ? target.ownerDocument.createElement('span') : target;
-      katex.render(block ? `\\displaystyle ${tex}` : tex, into, {
-        displayMode: display,
-        trust: false,
-        strict: 'error',
-        throwOnError: true,
-        output: 'htmlAndMathml',
-      });
-      if (into !== target) patchChildren(target, into);
+      built = typesetInto(
+        target,
+        block ? `\\displaystyle ${tex}` : tex,
+        {
+          displayMode: display,
+          trust: false,
+          strict: 'error',
+          throwOnError: true,
+          output: 'htmlAndMathml',
+        },
+        built,
+      );
       failed = false;
       if (block || display) remeasure(target, measure);
     } catch (err) {
       if (import.meta.env.DEV) throw err;
       // Production: show the source as plain text rather than a broken formula.
       target.textContent = tex;
+      built = null;
       failed = true;
     }
   }
