@@ -135,8 +135,9 @@ fn run<F: Float, H: BatchHit<F>>(
     Ok(hits)
 }
 
-/// [`intersect_ray_sphere`](crate::intersect_ray_sphere) for every ray of the batch: writes `out.t` and `out.code`, returns
-/// the number of hits, or an error (and writes nothing) if the slice lengths do not fit.
+/// [`intersect_ray_sphere`](crate::intersect_ray_sphere) for every ray of the batch: writes
+/// `out.t` and `out.code`, returns the number of hits, or an error (and writes nothing) if the
+/// slice lengths do not fit.
 ///
 /// ```
 /// use rayhit::{intersect_sphere_batch, BatchOut, Range, RayBatch, Sphere, Vec3};
@@ -164,7 +165,8 @@ pub fn intersect_sphere_batch<F: Float>(
     }
 }
 
-/// [`intersect_ray_plane`](crate::intersect_ray_plane) for every ray of the batch, as [`intersect_sphere_batch`].
+/// [`intersect_ray_plane`](crate::intersect_ray_plane) for every ray of the batch, as
+/// [`intersect_sphere_batch`].
 pub fn intersect_plane_batch<F: Float>(
     rays: &RayBatch<'_, F>,
     plane: Plane<F>,
