@@ -106,7 +106,7 @@
     el.addEventListener('pointerleave', onPointerLeave);
     el.addEventListener('keydown', onKeyDown);
     resize();
-    s.setModel(untrack(() => $state.snapshot(model) as ViewModel));
+    s.setModel(untrack(() => model));
     return () => {
       ro.disconnect();
       mq?.removeEventListener('change', onDpr);
@@ -126,8 +126,9 @@
   });
 
   $effect(() => {
-    // A deep read, so a model mutated in place is noticed too; the renderer gets plain data.
-    const m = $state.snapshot(model) as ViewModel;
+    // Every caller derives a new plain model per change: the prop itself is the dependency, and
+    // the renderer gets it as it is (a deep copy of it cost ~0.3 ms an input).
+    const m = model;
     untrack(() => sr?.setModel(m, { keepCamera: drag !== null }));
   });
 

@@ -210,14 +210,22 @@ export class SceneRenderer {
 
     this.tickBars = new InstancedMesh(
       this.geo.cyl,
-      this.mat('basic', STATE_COLOURS.ray),
+      this.mat('basic', STATE_COLOURS.ray, 1, true),
       MAX_TICKS,
     );
     // Instances move every render: no bounding sphere to keep current (the bars are tiny).
     this.tickBars.frustumCulled = false;
     // White materials: each instance's colour is its own (instanceColor multiplies it).
-    this.halos = new InstancedMesh(this.geo.ball, this.mat('overlay', '#ffffff'), MAX_HANDLES);
-    this.cores = new InstancedMesh(this.geo.ball, this.mat('overlay', '#ffffff'), MAX_HANDLES);
+    this.halos = new InstancedMesh(
+      this.geo.ball,
+      this.mat('overlay', '#ffffff', 1, true),
+      MAX_HANDLES,
+    );
+    this.cores = new InstancedMesh(
+      this.geo.ball,
+      this.mat('overlay', '#ffffff', 1, true),
+      MAX_HANDLES,
+    );
     const white = new Color(0xffffff);
     for (const m of [this.halos, this.cores]) {
       m.frustumCulled = false;
@@ -455,12 +463,18 @@ export class SceneRenderer {
     }
   }
 
+  /**
+   * The shared material of a kind, colour and opacity. Instanced meshes get their own: three.js
+   * compiles a material for instancing or not, and one material drawn both ways switches (and
+   * looks up) its shader program on every switch, every frame.
+   */
   private mat(
     kind: 'basic' | 'lambert' | 'line' | 'overlay',
     colour: string,
     opacity = 1,
+    instanced = false,
   ): Material {
-    const key = `${kind}:${colour}:${opacity}`;
+    const key = `${kind}:${colour}:${opacity}${instanced ? ':instanced' : ''}`;
     let m = this.mats.get(key);
     if (!m) {
       // Overlays go in three.js's transparent pass (drawn last, in renderOrder) so that

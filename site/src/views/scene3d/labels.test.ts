@@ -187,6 +187,42 @@ describe('LabelLayer', () => {
     expect(b.hidden).toBe(false);
   });
 
+  it('writes to a span only what changed since the last frame', () => {
+    const root = fakeRoot(600, 400);
+    const layer = root.layer();
+    // Every write to a span or its style and dataset is counted.
+    const writes: string[] = [];
+    const counted = (target: object, name: string): object =>
+      new Proxy(target, {
+        set(t, k, v) {
+          writes.push(`${name}${String(k)}`);
+          return Reflect.set(t, k, v);
+        },
+        deleteProperty(t, k) {
+          writes.push(`delete ${name}${String(k)}`);
+          return Reflect.deleteProperty(t, k);
+        },
+      });
+    root.ownerDocument.createElement = () => {
+      const s = new FakeSpan();
+      s.style = counted(s.style, 'style.') as FakeSpan['style'];
+      s.dataset = counted(s.dataset, 'dataset.') as FakeSpan['dataset'];
+      return counted(s, '') as FakeSpan;
+    };
+    const r = (hx: number): RenderReport => ({
+      labels: [spec('O', 'handle', { handle: 'O' }), spec('hit  t = 2'), spec('t=1', 'tick')],
+      labelPoints: [at(hx, 40), at(200, 200), at(300, 300)],
+    });
+    layer.place(r(40));
+    expect(writes.length).toBeGreaterThan(10);
+    writes.length = 0;
+    layer.place(r(40));
+    expect(writes).toEqual([]);
+    // The handle moved: its anchor and its transform, nothing else.
+    layer.place(r(52));
+    expect(writes.sort()).toEqual(['dataset.x', 'style.transform']);
+  });
+
   it('clamps to the size it was given, and does not clamp before it knows one', () => {
     const root = fakeRoot(200, 150);
     const unsized = new LabelLayer(root as unknown as HTMLElement, (t) => textWidth(t));

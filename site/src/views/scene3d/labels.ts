@@ -68,8 +68,22 @@ const OFFSET = {
   note: { x: 6, y: -8 },
 } as const;
 
+/** What was last written to a label's span: a frame writes only what changed, reads nothing. */
+interface Written {
+  text: string;
+  cls: string;
+  colour: string;
+  hidden: boolean;
+  handle: string;
+  x: string;
+  y: string;
+  margin: string;
+  transform: string;
+}
+
 export class LabelLayer {
   private spans: HTMLSpanElement[] = [];
+  private written: Written[] = [];
   private readonly measure: TextMeasure;
   /** The overlay's size (px), from the view's ResizeObserver: no layout read per frame. */
   private width = 0;
@@ -94,10 +108,26 @@ export class LabelLayer {
       const s = doc.createElement('span');
       this.root.appendChild(s);
       this.spans.push(s);
+      this.written.push({
+        text: '',
+        cls: '',
+        colour: '',
+        hidden: false,
+        handle: '',
+        x: '',
+        y: '',
+        margin: '',
+        transform: '',
+      });
     }
+    const written = this.written;
+    // Decided below, written once at the end (a span is not shown and hidden in one frame).
+    const hidden = this.spans.map(() => true);
     // Nothing here reads layout: widths come from text metrics, the size from a ResizeObserver.
     const shown: Array<{
+      i: number;
       s: HTMLSpanElement;
+      text: string;
       o: { readonly x: number; readonly y: number };
       /** The anchor, in canvas pixels. */
       ax: number;
@@ -107,34 +137,34 @@ export class LabelLayer {
     this.spans.forEach((s, i) => {
       const l = r.labels[i];
       const p = r.labelPoints[i];
-      if (!l || !p || !p.visible) {
-        s.hidden = true;
-        return;
-      }
-      s.hidden = false;
-      if (s.textContent !== l.text) s.textContent = l.text;
+      const w = written[i]!;
+      if (!l || !p || !p.visible) return;
+      if (w.text !== l.text) s.textContent = w.text = l.text;
       const cls = `label label-${l.cls}`;
-      if (s.className !== cls) s.className = cls;
-      s.style.color = l.colour;
+      if (w.cls !== cls) s.className = w.cls = cls;
+      if (w.colour !== l.colour) s.style.color = w.colour = l.colour;
       // Where the handle itself is, in canvas pixels: lets a browser test aim a drag at it.
       if (l.handle) {
-        s.dataset.handle = l.handle;
-        s.dataset.x = p.x.toFixed(1); // the anchor, not the label's offset position
-        s.dataset.y = p.y.toFixed(1);
-      } else if (s.dataset.handle) {
+        const x = p.x.toFixed(1); // the anchor, not the label's offset position
+        const y = p.y.toFixed(1);
+        if (w.handle !== l.handle) s.dataset.handle = w.handle = l.handle;
+        if (w.x !== x) s.dataset.x = w.x = x;
+        if (w.y !== y) s.dataset.y = w.y = y;
+      } else if (w.handle) {
         delete s.dataset.handle;
         delete s.dataset.x;
         delete s.dataset.y;
+        w.handle = w.x = w.y = '';
       }
       const o = OFFSET[l.cls];
       // The offset goes in the margin, so the transform stays the anchor (plus any nudge).
       const margin = `${o.y}px 0 0 ${o.x}px`;
-      if (s.style.margin !== margin) s.style.margin = margin;
-      shown.push({ s, o, ax: p.x, ay: p.y, cls: l.cls });
+      if (w.margin !== margin) s.style.margin = w.margin = margin;
+      shown.push({ i, s, text: l.text, o, ax: p.x, ay: p.y, cls: l.cls });
     });
     const W = this.width;
     const H = this.height;
-    const widths = shown.map(({ s, cls }) => this.measure(s.textContent ?? '', cls, s));
+    const widths = shown.map(({ s, text, cls }) => this.measure(text, cls, s));
     type Box = { x: number; y: number; w: number; h: number };
     const placed: Box[] = [];
     // Handle dots are obstacles too: a label over a handle would hide what to grab.
@@ -150,16 +180,13 @@ export class LabelLayer {
       W > 0 ? Math.max(2, Math.min(x, W - w - 2)) : x;
     const clampY = (y: number, h: number): number =>
       H > 0 ? Math.max(2, Math.min(y, H - h - 2)) : y;
-    shown.forEach(({ s, o, ax, ay, cls }, i) => {
+    shown.forEach(({ i: span, s, o, ax, ay, cls }, i) => {
       const w = widths[i] ?? 0;
       const h = HEIGHT[cls];
       const at = (x: number, y: number): Box => ({ x: clampX(x, w), y: clampY(y, h), w, h });
       let box = at(ax + o.x, ay + o.y);
       // A tick label that would cover anything is dropped: it is the least needed text.
-      if (cls === 'tick' && covers(box, false)) {
-        s.hidden = true;
-        return;
-      }
+      if (cls === 'tick' && covers(box, false)) return;
       if (cls === 'handle') {
         // Handle labels step right past one another (two handles can share a point).
         for (let k = 0; k < 6 && covers(box, true); k++) box = at(box.x + w + 6, box.y);
@@ -173,19 +200,24 @@ export class LabelLayer {
           .flatMap((x) => STEPS.map((k) => at(x, ay + o.y + k * CROWD_Y)))
           .find((b) => !covers(b, false));
         // With no free place a note goes (overlapping text reads as neither); a marker stays.
-        if (!free && cls === 'note') {
-          s.hidden = true;
-          return;
-        }
+        if (!free && cls === 'note') return;
         box = free ?? box;
       }
       placed.push(box);
-      s.style.transform = `translate(${(box.x - o.x).toFixed(1)}px, ${(box.y - o.y).toFixed(1)}px)`;
+      hidden[span] = false;
+      const transform = `translate(${(box.x - o.x).toFixed(1)}px, ${(box.y - o.y).toFixed(1)}px)`;
+      const written = this.written[span]!;
+      if (written.transform !== transform) s.style.transform = written.transform = transform;
+    });
+    this.spans.forEach((s, i) => {
+      const w = written[i]!;
+      if (w.hidden !== hidden[i]) s.hidden = w.hidden = hidden[i]!;
     });
   }
 
   clear(): void {
     for (const s of this.spans) s.remove();
     this.spans = [];
+    this.written = [];
   }
 }
