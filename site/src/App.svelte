@@ -114,7 +114,7 @@
 <a class="skip" href="#ray">Skip to the first section</a>
 <header class="top">
   <a class="brand" href="#ray" aria-label="rayhit, back to the start">rayhit</a>
-  <nav aria-label="Sections">
+  <nav class="fade-x" aria-label="Sections">
     <ul>
       {#each TOC as [id, name] (id)}
         <li><a href="#{id}">{name}</a></li>

@@ -43,23 +43,24 @@
 {/if}
 
 <style>
-  /* Each section's height as measured in the built page (px / 16, rounded), per width band, so
-     the page below keeps its place when a section arrives. Approximate: the prose reflows. */
+  /* Each section's height as measured in the built page (px / 16, to half a rem) at 390, 600,
+     800, 1100 and 1280 px wide, one per width band, so the page below keeps its place when a
+     section arrives. Approximate: the prose reflows within a band. */
   .later {
     min-height: var(--h);
     box-sizing: border-box;
   }
   .later-plane {
-    --h: 291rem;
+    --h: 291.5rem;
   }
   .later-transform {
-    --h: 203rem;
+    --h: 203.5rem;
   }
   .later-sphere {
     --h: 322rem;
   }
   .later-geometric {
-    --h: 136rem;
+    --h: 136.5rem;
   }
   .later-precision {
     --h: 154rem;
@@ -75,33 +76,33 @@
   }
   @media (min-width: 480px) {
     .later-plane {
-      --h: 252rem;
+      --h: 248.5rem;
     }
     .later-transform {
-      --h: 176rem;
+      --h: 172rem;
     }
     .later-sphere {
-      --h: 274rem;
+      --h: 271.5rem;
     }
     .later-geometric {
-      --h: 120rem;
+      --h: 121.5rem;
     }
     .later-precision {
-      --h: 134rem;
+      --h: 129rem;
     }
     .later-pixels {
-      --h: 71rem;
+      --h: 69.5rem;
     }
     .later-code {
-      --h: 62.5rem;
+      --h: 61.5rem;
     }
     .later-cheat {
-      --h: 225rem;
+      --h: 222.5rem;
     }
   }
   @media (min-width: 700px) {
     .later-plane {
-      --h: 234rem;
+      --h: 236.5rem;
     }
     .later-transform {
       --h: 164rem;
@@ -110,19 +111,19 @@
       --h: 261rem;
     }
     .later-geometric {
-      --h: 124rem;
+      --h: 124.5rem;
     }
     .later-precision {
-      --h: 119rem;
+      --h: 124.5rem;
     }
     .later-pixels {
-      --h: 72rem;
+      --h: 71rem;
     }
     .later-code {
       --h: 60rem;
     }
     .later-cheat {
-      --h: 100rem;
+      --h: 101.5rem;
     }
   }
   @media (min-width: 1000px) {
@@ -133,16 +134,16 @@
       --h: 121rem;
     }
     .later-sphere {
-      --h: 208rem;
+      --h: 208.5rem;
     }
     .later-geometric {
       --h: 67.5rem;
     }
     .later-precision {
-      --h: 103rem;
+      --h: 106.5rem;
     }
     .later-pixels {
-      --h: 82rem;
+      --h: 82.5rem;
     }
     .later-code {
       --h: 61rem;
@@ -159,22 +160,22 @@
       --h: 108rem;
     }
     .later-sphere {
-      --h: 197rem;
+      --h: 199rem;
     }
     .later-geometric {
-      --h: 65rem;
+      --h: 65.5rem;
     }
     .later-precision {
-      --h: 102rem;
+      --h: 105rem;
     }
     .later-pixels {
-      --h: 91rem;
+      --h: 89.5rem;
     }
     .later-code {
       --h: 61rem;
     }
     .later-cheat {
-      --h: 86rem;
+      --h: 87.5rem;
     }
   }
 </style>

@@ -19,15 +19,12 @@
 
   const ps = $derived(precisionScene(view.scene));
   const rows = $derived(precisionTable(ps, oracle));
-  const logDistance = $derived(Math.log10(store.current.precision.distance));
-
-  /** One distance for the table and the pair of images, rounded as a slider step shows it. */
+  /**
+   * One distance for the table and the pair of images: the pair's slider (the section's one
+   * slider; the field above is its number path) sets it, rounded as a slider step shows it.
+   */
   function setDistance(d: number): void {
     store.set('precision.distance', Math.min(1e8, Math.max(1, Number(d.toPrecision(3)))));
-  }
-
-  function onslide(e: Event & { currentTarget: HTMLInputElement }): void {
-    setDistance(10 ** Number(e.currentTarget.value));
   }
 
   const VERDICT: Record<string, string> = {
@@ -55,23 +52,12 @@
       are both about |L|²: for a small sphere far away they agree in almost every digit, and the
       difference — the only part that matters — is made of rounding errors. Here is your ray with a
       sphere of your radius pushed along it, computed four ways, in float64 and in float32 (as a GPU
-      does), against the exact answer (BigInt rationals, from <code>vectors/oracle.ts</code>).
+      does), against the exact answer (BigInt rationals, from <code>vectors/oracle.ts</code>). Set
+      how far away in the field below, or with the slider above the pair of images: they are one
+      distance, for the table and the images.
     </p>
   </div>
   <div class="precision-controls">
-    <label for="distance-slider">
-      distance: {plain(store.current.precision.distance, 4)} radii
-    </label>
-    <input
-      id="distance-slider"
-      type="range"
-      min="0"
-      max="8"
-      step="0.01"
-      value={logDistance}
-      aria-valuetext="{plain(store.current.precision.distance, 4)} radii"
-      oninput={onslide}
-    />
     <NumberField
       path="precision.distance"
       spec={NUM_SPECS['precision.distance']}
@@ -97,7 +83,7 @@
   </p>
   <!-- svelte-ignore a11y_no_noninteractive_tabindex (a scrolling region must be reachable by keyboard) -->
   <div
-    class="table-wrap"
+    class="table-wrap fade-x"
     role="region"
     aria-label="Precision results, scrolls sideways"
     tabindex="0"
@@ -175,14 +161,9 @@
   }
   @media (min-width: 700px) {
     .precision-controls {
-      grid-template-columns: 12rem minmax(0, 1fr) 11rem 11rem;
+      grid-template-columns: 11rem 11rem;
       align-items: end;
     }
-  }
-  input[type='range'] {
-    width: 100%;
-    min-height: 2.25rem;
-    accent-color: var(--accent);
   }
   /* The pair's own box (two squares side by side, controls, captions and note), so the page
      does not move when it arrives; measured at 320–1440 px wide. */

@@ -56,13 +56,7 @@
     <div class="side controls">
       <View3D {model} propose={store.propose} label="The ray R(t) = O + tD and the point at t" />
       <p class="summary" aria-live={ui.active === 'ray' ? 'polite' : 'off'}>{d.summary}</p>
-      <VecField path="ray.origin" value={store.current.ray.origin} legend="origin" tex={sym('O')} />
-      <VecField
-        path="ray.direction"
-        value={store.current.ray.direction}
-        legend="direction"
-        tex={sym('D')}
-      />
+      <!-- t is this section's subject: its slider comes first, in view beside the 3D view -->
       <div class="probe">
         <label for="t-slider">t along the ray</label>
         <input
@@ -82,6 +76,13 @@
           value={store.current.tProbe}
         />
       </div>
+      <VecField path="ray.origin" value={store.current.ray.origin} legend="origin" tex={sym('O')} />
+      <VecField
+        path="ray.direction"
+        value={store.current.ray.direction}
+        legend="direction"
+        tex={sym('D')}
+      />
     </div>
   </div>
 </section>
