@@ -11,6 +11,8 @@ import {
   Float32BufferAttribute,
   BufferGeometry,
   Group,
+  BackSide,
+  FrontSide,
   HemisphereLight,
   InstancedMesh,
   LineBasicMaterial,
@@ -94,6 +96,11 @@ export interface RenderReport {
 
 const FOV = 40;
 const UP = new Vector3(0, 1, 0);
+/**
+ * Which faces a material draws: both (a transparent one in two passes, see translucent()), one
+ * side, or both in a single pass even when transparent (for flat shapes).
+ */
+type Faces = 'both' | 'front' | 'back' | 'one-pass';
 /** niceTicks(lo, hi, 8) gives at most 10 ticks; more are not drawn. */
 const MAX_TICKS = 12;
 /** Seven handle kinds exist (O, D, P₀, n, C, r, the probe). */
@@ -125,7 +132,9 @@ export class SceneRenderer {
   private readonly planeSurf: Mesh;
   private readonly planeGrid: LineSegments;
   private readonly sphereGroup = new Group();
-  private readonly sphereSurf: Mesh;
+  /** The translucent sphere's inside, then its outside (see translucent()). */
+  private readonly sphereBack: Mesh;
+  private readonly sphereFront: Mesh;
   private readonly sphereWire: LineSegments;
   /**
    * The t axis's tick bars as one instanced mesh: one draw call instead of one per tick (each
@@ -199,14 +208,31 @@ export class SceneRenderer {
     sun.position.set(3, 5, 4);
     this.scene.add(sun, this.content, this.handleGroup);
 
-    this.planeSurf = new Mesh(this.geo.square, this.mat('basic', TERM_COLOURS.P0, 0.1));
+    // A flat square never covers itself: one double-sided pass draws what two passes would.
+    this.planeSurf = new Mesh(
+      this.geo.square,
+      this.mat('basic', TERM_COLOURS.P0, 0.1, false, 'one-pass'),
+    );
     this.planeGrid = new LineSegments(this.geo.grid, this.mat('line', TERM_COLOURS.P0, 0.45));
-    this.sphereSurf = new Mesh(this.geo.sphere, this.mat('lambert', TERM_COLOURS.C, 0.22));
+    this.sphereBack = new Mesh(
+      this.geo.sphere,
+      this.mat('lambert', TERM_COLOURS.C, 0.22, false, 'back'),
+    );
+    this.sphereFront = new Mesh(
+      this.geo.sphere,
+      this.mat('lambert', TERM_COLOURS.C, 0.22, false, 'front'),
+    );
     this.sphereWire = new LineSegments(this.geo.wire, this.mat('line', TERM_COLOURS.C, 0.5));
-    for (const m of [this.planeSurf, this.planeGrid, this.sphereSurf, this.sphereWire])
+    for (const m of [
+      this.planeSurf,
+      this.planeGrid,
+      this.sphereBack,
+      this.sphereFront,
+      this.sphereWire,
+    ])
       m.renderOrder = 1;
     this.sphereGroup.matrixAutoUpdate = false;
-    this.sphereGroup.add(this.sphereSurf, this.sphereWire);
+    this.sphereGroup.add(this.sphereBack, this.sphereFront, this.sphereWire);
 
     this.tickBars = new InstancedMesh(
       this.geo.cyl,
@@ -473,8 +499,9 @@ export class SceneRenderer {
     colour: string,
     opacity = 1,
     instanced = false,
+    faces: Faces = 'both',
   ): Material {
-    const key = `${kind}:${colour}:${opacity}${instanced ? ':instanced' : ''}`;
+    const key = `${kind}:${colour}:${opacity}${instanced ? ':instanced' : ''}:${faces}`;
     let m = this.mats.get(key);
     if (!m) {
       // Overlays go in three.js's transparent pass (drawn last, in renderOrder) so that
@@ -486,14 +513,16 @@ export class SceneRenderer {
         opacity,
         depthWrite: !transparent,
       };
+      const side = faces === 'back' ? BackSide : faces === 'front' ? FrontSide : DoubleSide;
+      const forceSinglePass = faces === 'one-pass';
       m =
         kind === 'lambert'
-          ? new MeshLambertMaterial({ ...common, side: DoubleSide })
+          ? new MeshLambertMaterial({ ...common, side, forceSinglePass })
           : kind === 'line'
             ? new LineBasicMaterial(common)
             : kind === 'overlay'
               ? new MeshBasicMaterial({ ...common, depthTest: false, depthWrite: false })
-              : new MeshBasicMaterial({ ...common, side: DoubleSide });
+              : new MeshBasicMaterial({ ...common, side, forceSinglePass });
       this.mats.set(key, m);
     }
     return m;
@@ -508,23 +537,42 @@ export class SceneRenderer {
     opacity = 1,
     overlay = false,
     shape: BufferGeometry = this.geo.cyl,
-  ): Mesh | null {
+  ): void {
     const d = sub(q, p);
     const l = len(d);
     const u = normalize(d);
-    if (!u || !(l > 0) || !isFiniteV(p)) return null;
-    const m = this.pool.take(
-      shape,
-      overlay ? this.mat('overlay', colour) : this.mat('basic', colour, opacity),
-    );
-    m.position.set(p.x + d.x / 2, p.y + d.y / 2, p.z + d.z / 2);
-    m.quaternion.setFromUnitVectors(UP, new Vector3(u.x, u.y, u.z));
-    m.scale.set(1, l, 1);
-    if (opacity < 1) m.renderOrder = 2;
-    if (overlay) m.renderOrder = 6;
-    this.content.add(m);
-    this.tubes.push({ obj: m, px });
-    return m;
+    if (!u || !(l > 0) || !isFiniteV(p)) return;
+    const meshes =
+      overlay || opacity >= 1
+        ? [this.pool.take(shape, this.mat(overlay ? 'overlay' : 'basic', colour))]
+        : this.translucent(shape, 'basic', colour, opacity);
+    for (const m of meshes) {
+      m.position.set(p.x + d.x / 2, p.y + d.y / 2, p.z + d.z / 2);
+      m.quaternion.setFromUnitVectors(UP, new Vector3(u.x, u.y, u.z));
+      m.scale.set(1, l, 1);
+      if (opacity < 1) m.renderOrder = 2;
+      if (overlay) m.renderOrder = 6;
+      this.content.add(m);
+      this.tubes.push({ obj: m, px });
+    }
+  }
+
+  /**
+   * A translucent closed shape as two meshes, its far faces then its near ones: what three.js
+   * draws for a transparent double-sided material. It does that by flipping the material's side
+   * and marking it changed, twice a frame, so each frame looked its shader program up twice per
+   * object. Both meshes sit at one position, so the transparent sort keeps them in this order.
+   */
+  private translucent(
+    shape: BufferGeometry,
+    kind: 'basic' | 'lambert',
+    colour: string,
+    opacity: number,
+  ): Mesh[] {
+    return [
+      this.pool.take(shape, this.mat(kind, colour, opacity, false, 'back')),
+      this.pool.take(shape, this.mat(kind, colour, opacity, false, 'front')),
+    ];
   }
 
   /** A tube made of `n` dashes: one mesh (one draw call, not n). */
@@ -740,7 +788,7 @@ export class SceneRenderer {
     if (model.matrix) group.matrix.fromArray(model.matrix);
     else group.matrix.identity();
     group.matrixWorldNeedsUpdate = true;
-    for (const m of [this.sphereSurf, this.sphereWire]) {
+    for (const m of [this.sphereBack, this.sphereFront, this.sphereWire]) {
       m.position.set(s.center.x, s.center.y, s.center.z);
       m.scale.setScalar(s.radius);
     }
