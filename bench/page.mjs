@@ -28,7 +28,8 @@
 //   shown beside it. Cold loads, a fresh browser context each.
 // - JavaScript before first render: every .js resource whose fetch started before that mark
 //   (Resource Timing), its file read from site/dist and gzipped here with zlib (level 9; the
-//   static server does not compress). The same for the "all sections typeset" mark.
+//   static server does not compress); each file's share is printed under the table. The same for
+//   the "all sections typeset" mark.
 import { spawn } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -144,14 +145,17 @@ async function loadMetrics(browser, origin) {
     const files = [...new Set(m.js.filter((e) => e.startTime < until).map((e) => e.path))];
     let raw = 0;
     let gz = 0;
+    const perFile = [];
     for (const f of files) {
       const body = readFileSync(`${DIST}${f.replace(/^\//, '')}`);
+      const g = gzipSync(body, { level: 9 }).length;
       raw += body.length;
-      gz += gzipSync(body, { level: 9 }).length;
+      gz += g;
+      perFile.push(g);
     }
-    return { files, raw, gz };
+    return { files, raw, gz, perFile };
   };
-  const { files, raw, gz } = sizes(m.firstRender);
+  const { files, raw, gz, perFile } = sizes(m.firstRender);
   const all = sizes(m.allTypeset);
   const later = [...new Set(m.js.filter((e) => e.startTime >= m.firstRender).map((e) => e.path))];
   return {
@@ -159,6 +163,7 @@ async function loadMetrics(browser, origin) {
     allTypeset: m.allTypeset,
     lcp: m.lcp,
     files,
+    perFile,
     raw,
     gz,
     allGz: all.gz,
@@ -392,7 +397,7 @@ try {
     );
     console.log('');
     console.log(
-      `JS before first render: ${loads[0].files.join(', ')} (${(loads[0].raw / 1024).toFixed(1)} KB raw)`,
+      `JS before first render (gzip each): ${loads[0].files.map((f, i) => `${f} ${(loads[0].perFile[i] / 1024).toFixed(1)} KB`).join(', ')} (${(loads[0].raw / 1024).toFixed(1)} KB raw)`,
     );
     console.log(`JS loaded after it: ${loads[0].later.join(', ') || 'none'}`);
     console.log(
