@@ -10,11 +10,24 @@ const require = createRequire(import.meta.url);
 
 // KaTeX ships its TypeScript sources beside the prebuilt bundle. Built from them, with the page's
 // code, the bundler drops what the page never calls and shares its helpers: 2.6 KB less gzip
-// in the first chunk than the prebuilt katex.mjs (measured; same KaTeX version, same output).
+// in the first chunk than the prebuilt katex.mjs (measured; same KaTeX version, same output:
+// site/src/lazy/katexSource.test.ts).
 const katexDir = dirname(require.resolve('katex/package.json'));
 const katexSource = join(katexDir, 'katex.ts');
+const katexFunctions = join(katexDir, 'src', 'functions.ts');
 
-/** Gives KaTeX's sources the one build-time constant its own build defines (its version). */
+/**
+ * KaTeX's commands that only ever render with `trust` (links, HTML classes and ids, images):
+ * the page runs KaTeX with `trust: false` and builds its TeX from formatted numbers, so they can
+ * never be used. Left out of the build (1.3 KB gzip); such a command would now be an unknown one,
+ * an error either way.
+ */
+export const KATEX_TRUST_ONLY = ['href', 'html', 'includegraphics'] as const;
+
+/**
+ * Gives KaTeX's sources the one build-time constant its own build defines (its version), and
+ * leaves the trust-only commands out. A KaTeX whose sources differ fails the build, not the page.
+ */
 function katexFromSource(): Plugin {
   const version = (
     JSON.parse(readFileSync(join(katexDir, 'package.json'), 'utf8')) as {
@@ -24,13 +37,23 @@ function katexFromSource(): Plugin {
   return {
     name: 'rayhit-katex-from-source',
     transform: {
-      filter: { id: /katex[\\/]katex\.ts$/ },
+      filter: { id: /katex[\\/](katex|src[\\/]functions)\.ts$/ },
       handler(code, id) {
-        if (id !== katexSource) return null;
-        const use = 'const version = __VERSION__;';
-        // A KaTeX whose entry reads it elsewhere fails the build, not the page.
-        if (!code.includes(use)) this.error(`${id}: no \`${use}\` to define`);
-        return code.replace(use, `const version = ${JSON.stringify(version)};`);
+        if (id === katexSource) {
+          const use = 'const version = __VERSION__;';
+          if (!code.includes(use)) this.error(`${id}: no \`${use}\` to define`);
+          return code.replace(use, `const version = ${JSON.stringify(version)};`);
+        }
+        if (id === katexFunctions) {
+          let out = code;
+          for (const name of KATEX_TRUST_ONLY) {
+            const line = `import "./functions/${name}";\n`;
+            if (!out.includes(line)) this.error(`${id}: no \`${line.trim()}\` to leave out`);
+            out = out.replace(line, '');
+          }
+          return out;
+        }
+        return null;
       },
     },
   };

@@ -1,9 +1,16 @@
 // The page builds KaTeX from the TypeScript sources it ships (site/vite.config.ts: a smaller first
 // chunk); the unit tests use the package's prebuilt bundle. Both must typeset every formula the
 // page can show identically: every TeX line of every derivation, for the default scene and for
-// every preset, inline and in display mode, with the page's KaTeX options.
+// every preset, inline and in display mode, with the page's KaTeX options. And the commands the
+// build leaves out (trust-only) must appear in none of them, nor in any TeX the page's sources
+// write.
 import { expect, test } from 'vitest';
 import katexDist from 'katex';
+import { readFileSync, readdirSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { KATEX_TRUST_ONLY } from '../../vite.config';
 import { PRESETS } from '../state/presets';
 import { DEFAULT_SCENE } from '../state/scene';
 import { rayDerivation } from '../derivation/ray';
@@ -63,5 +70,42 @@ test('KaTeX built from its sources renders every derivation line as the prebuilt
         katexDist.renderToString(source, options),
       );
     }
+  }
+});
+
+/** The command names (`\\href`, …) a KaTeX function module defines. */
+function commandsOf(module: string): string[] {
+  const katexDir = dirname(createRequire(import.meta.url).resolve('katex/package.json'));
+  const source = readFileSync(join(katexDir, 'src', 'functions', `${module}.ts`), 'utf8');
+  return [...source.matchAll(/names: \[([^\]]*)\]/g)].flatMap((m) =>
+    [...(m[1] ?? '').matchAll(/"\\\\(\w+)"/g)].map((n) => `\\${n[1] ?? ''}`),
+  );
+}
+
+/** Every .ts and .svelte source of the page (its static TeX lives there too). */
+function pageSources(dir: string): string[] {
+  return readdirSync(dir, { withFileTypes: true }).flatMap((e) =>
+    e.isDirectory()
+      ? pageSources(join(dir, e.name))
+      : /\.(ts|svelte)$/.test(e.name) && !e.name.endsWith('.test.ts')
+        ? [join(dir, e.name)]
+        : [],
+  );
+}
+
+test('no formula of the page uses a command the build leaves out of KaTeX', () => {
+  const left = KATEX_TRUST_ONLY.flatMap(commandsOf);
+  // \href and \url, the four \html… commands, \includegraphics: the names were found.
+  expect(left.length).toBe(7);
+  const uses = (text: string, command: string): boolean =>
+    new RegExp(`\\${command}(?![A-Za-z])`).test(text);
+  for (const line of texLines()) {
+    for (const command of left) expect(uses(line, command), `${command} in ${line}`).toBe(false);
+  }
+  const src = fileURLToPath(new URL('..', import.meta.url));
+  for (const file of pageSources(src)) {
+    // In a TS or Svelte string a TeX backslash is written twice.
+    const text = readFileSync(file, 'utf8').replaceAll('\\\\', '\\');
+    for (const command of left) expect(uses(text, command), `${command} in ${file}`).toBe(false);
   }
 });
