@@ -199,6 +199,20 @@ describe('typesetInto', () => {
     expect(el.firstChild!.childNodes[1]).toBe(html);
   });
 
+  it('reuses the tree of a line shown before, and patches back to it', () => {
+    const el = new FakeNode(1, 'SPAN', HTML);
+    const a = 't_0 = 2.4825,\\quad t_1 = 3.7575';
+    const b = 't_0 = 2.5125,\\quad t_1 = 3.7275';
+    const ta = typesetInto(el as unknown as Element, a, OPTIONS, null);
+    const tb = typesetInto(el as unknown as Element, b, OPTIONS, ta);
+    expect(typesetInto(el as unknown as Element, a, OPTIONS, tb)).toBe(ta);
+    expect(el.serialize()).toBe(fresh(a));
+    // Other options are another tree.
+    expect(
+      typesetInto(el as unknown as Element, a, { ...OPTIONS, displayMode: true }, ta),
+    ).not.toBe(ta);
+  });
+
   it('replaces the content when the structure changes, and after content it did not build', () => {
     const el = new FakeNode(1, 'SPAN', HTML);
     el.appendChild(fakeDocument.createTextNode('raw source shown after an error'));

@@ -23,10 +23,31 @@ export function typesetInto(
   options: KatexOptions,
   previous: TexNode | null,
 ): TexNode {
-  const tree = __renderToDomTree(tex, options);
+  const tree = build(tex, options);
   const live = target.firstChild;
   if (previous && live && live === target.lastChild) patchNode(target, live, previous, tree);
   else target.replaceChildren(tree.toNode());
+  return tree;
+}
+
+/**
+ * Trees built lately, by options and TeX (a Map keeps insertion order: the first is the oldest).
+ * Stepping a value back and forth, or switching between presets, shows the same lines again;
+ * a tree is never changed once built, so one built before serves as it is.
+ */
+const built = new Map<string, TexNode>();
+/** About two screens of formulas in a few states each. */
+const KEEP = 600;
+
+function build(tex: string, options: KatexOptions): TexNode {
+  const key = `${JSON.stringify(options)}\n${tex}`;
+  let tree = built.get(key);
+  if (tree) built.delete(key);
+  else {
+    tree = __renderToDomTree(tex, options);
+    if (built.size >= KEEP) built.delete(built.keys().next().value!);
+  }
+  built.set(key, tree);
   return tree;
 }
 
