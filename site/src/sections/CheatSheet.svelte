@@ -54,8 +54,8 @@
             </th>
             <td role="cell" data-label="condition">{p.condition}</td>
             <td role="cell" data-label="result">{p.result}</td>
-            <td role="cell" data-label="reason"><code>{p.reason}</code></td>
-            <td role="cell" data-label="section">{SECTION_NAME[p.section]}</td>
+            <td role="cell" class="name" data-label="reason"><code>{p.reason}</code></td>
+            <td role="cell" class="name" data-label="section">{SECTION_NAME[p.section]}</td>
           </tr>
         {/each}
       </tbody>
@@ -79,6 +79,10 @@
     vertical-align: top;
     border-bottom: 1px solid var(--border);
     padding: 0.35rem 0.5rem;
+  }
+  /* A name (no-real-roots, ray–sphere) broke at its hyphen or dash: keep each on one line. */
+  td.name {
+    white-space: nowrap;
   }
   /* A phone gets one card per case; the explicit roles keep it a table for assistive tech. */
   @media (max-width: 640px) {
