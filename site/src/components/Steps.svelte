@@ -1,17 +1,24 @@
 <script lang="ts">
   // A derivation: each step's symbolic line, the same line with the reader's numbers, and why.
   import Tex from './Tex.svelte';
+  import { Held } from './held.svelte';
   import type { Step } from '../derivation/types';
 
   let { steps, caseLabel }: { steps: readonly Step[]; caseLabel?: string } = $props();
+
+  // A list off screen shows its last steps until the after-paint catch-up: an input then runs
+  // none of its items' updates (a section's lists below the fold change with every input).
+  const held = new Held(() => ({ steps, caseLabel }));
+  const shown = $derived(held.value);
+  const label = $derived(shown.caseLabel);
 </script>
 
-<ol class="steps">
-  {#each steps as step (step.id)}
+<ol class="steps" {@attach held.track}>
+  {#each shown.steps as step (step.id)}
     <li class:decides={step.decides}>
       <h4>
         {step.title}
-        {#if step.decides && caseLabel}<span class="case">current case: {caseLabel}</span>{/if}
+        {#if step.decides && label}<span class="case">current case: {label}</span>{/if}
       </h4>
       <div class="line sym"><Tex tex={step.sym} block /></div>
       <div class="line num"><span class="tag">your numbers</span><Tex tex={step.num} block /></div>

@@ -1,5 +1,6 @@
 <script module lang="ts">
   import { afterPaint } from './afterPaint';
+  import { watchNear } from './nearness';
 
   // One ResizeObserver for every formula. It reports after the browser's own layout, so reading
   // scrollWidth there forces none; reading it right after each katex.render forced one layout
@@ -29,28 +30,21 @@
     o.observe(el);
   }
 
-  // Formulas more than 64 px off the viewport: an edit re-typesets them after the paint (a
-  // frame later, one task for all). Until the observer first reports, a formula counts as near.
+  // Formulas off the viewport (nearness.ts): an edit re-typesets them after the paint (a frame
+  // later, one task for all). Until the observer first reports, a formula counts as near.
   const far = new WeakSet<Element>();
-  let nearness: IntersectionObserver | null = null;
 
-  function nearWatcher(): IntersectionObserver {
-    nearness ??= new IntersectionObserver(
-      (entries) => {
-        for (const e of entries) {
-          if (e.isIntersecting) far.delete(e.target);
-          else far.add(e.target);
-        }
-      },
-      { rootMargin: '64px 0px' },
-    );
-    return nearness;
-  }
-
-  function forget(el: Element): void {
-    checks.delete(el);
-    sizes?.unobserve(el);
-    nearness?.unobserve(el);
+  function watch(el: Element): () => void {
+    const stop = watchNear(el, (near) => {
+      if (near) far.delete(el);
+      else far.add(el);
+    });
+    return () => {
+      stop();
+      far.delete(el);
+      checks.delete(el);
+      sizes?.unobserve(el);
+    };
   }
 </script>
 
@@ -120,8 +114,7 @@
   $effect(() => {
     const target = el;
     if (!target) return;
-    nearWatcher().observe(target);
-    return () => forget(target);
+    return watch(target);
   });
 
   $effect(() => {

@@ -5,17 +5,9 @@
   import { paletteVars } from './palette';
   import { formatDistinct, formatNum, formatTicks, niceStep, niceTicks } from './format';
   import { ftDomain, ftSamples, ftShape, ftYRange, lerp, unlerp } from './scale';
+  import { Held } from '../components/held.svelte';
 
-  let {
-    a,
-    b,
-    c,
-    roots,
-    tMin,
-    tMax,
-    chosen,
-    tProbe,
-  }: {
+  const props: {
     a: number;
     b: number;
     c: number;
@@ -25,6 +17,16 @@
     chosen: number | null;
     tProbe?: number;
   } = $props();
+  // Off screen the plot keeps its last input until the after-paint catch-up (held.svelte.ts).
+  const held = new Held(() => ({ ...props }));
+  const a = $derived(held.value.a);
+  const b = $derived(held.value.b);
+  const c = $derived(held.value.c);
+  const roots = $derived(held.value.roots);
+  const tMin = $derived(held.value.tMin);
+  const tMax = $derived(held.value.tMax);
+  const chosen = $derived(held.value.chosen);
+  const tProbe = $derived(held.value.tProbe);
 
   const uid = $props.id();
   const H = 240;
@@ -159,7 +161,7 @@
   });
 </script>
 
-<div class="ftplot" bind:clientWidth={width} use:paletteVars>
+<div class="ftplot" bind:clientWidth={width} use:paletteVars {@attach held.track}>
   {#if width > 0}
     <svg role="img" aria-label={description} width={W} height={H} viewBox="0 0 {W} {H}">
       <defs>

@@ -6,13 +6,19 @@
   import { formatDistinct, formatNum, formatTicks, niceStep, niceTicks } from './format';
   import { brokenScale } from './scale';
   import type { TMark } from './types';
+  import { Held } from '../components/held.svelte';
 
   let {
-    tMin,
-    tMax,
-    marks,
+    tMin: tMinIn,
+    tMax: tMaxIn,
+    marks: marksIn,
     label = 'Number line of the ray parameter t',
   }: { tMin: number; tMax: number; marks: TMark[]; label?: string } = $props();
+  // Off screen the line keeps its last input until the after-paint catch-up (held.svelte.ts).
+  const held = new Held(() => ({ tMin: tMinIn, tMax: tMaxIn, marks: marksIn }));
+  const tMin = $derived(held.value.tMin);
+  const tMax = $derived(held.value.tMax);
+  const marks = $derived(held.value.marks);
 
   const ARROW = 34;
   const ROW = 16;
@@ -121,7 +127,7 @@
   });
 </script>
 
-<div class="tline" bind:clientWidth={width} use:paletteVars>
+<div class="tline" bind:clientWidth={width} use:paletteVars {@attach held.track}>
   {#if width > 0}
     <svg role="img" aria-label={description} width={W} height={H} viewBox="0 0 {W} {H}">
       {#if win}
