@@ -196,9 +196,16 @@ export class LabelLayer {
       } else if (covers(box, false)) {
         // Other labels try lines below and above their anchor, then the same on its left.
         const left = ax - o.x - w;
-        const free = [ax + o.x, left]
-          .flatMap((x) => STEPS.map((k) => at(x, ay + o.y + k * CROWD_Y)))
-          .find((b) => !covers(b, false));
+        let free: Box | undefined;
+        // The first free place, nearest line first (tried one by one, none built beyond it).
+        search: for (const x of [ax + o.x, left])
+          for (const k of STEPS) {
+            const b = at(x, ay + o.y + k * CROWD_Y);
+            if (!covers(b, false)) {
+              free = b;
+              break search;
+            }
+          }
         // With no free place a note goes (overlapping text reads as neither); a marker stays.
         if (!free && cls === 'note') return;
         box = free ?? box;
