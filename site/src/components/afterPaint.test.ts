@@ -87,6 +87,24 @@ describe('afterPaint', () => {
     expect(frames.length).toBe(0);
   });
 
+  test('ends a slice early when input is waiting, and goes on in the next task', async () => {
+    let pending = false;
+    vi.stubGlobal('navigator', { scheduling: { isInputPending: () => pending } });
+    const order: string[] = [];
+    afterPaint(() => {
+      order.push('first');
+      pending = true; // a key press arrives while the first job runs
+    });
+    afterPaint(() => order.push('second'));
+    runFrame();
+    await nextTask();
+    expect(order).toEqual(['first']);
+    pending = false;
+    await nextTask();
+    expect(order).toEqual(['first', 'second']);
+    vi.stubGlobal('navigator', {});
+  });
+
   test('a job that throws does not stop the ones queued after it, nor later rounds', async () => {
     const order: string[] = [];
     afterPaint(() => {

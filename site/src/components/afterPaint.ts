@@ -43,7 +43,8 @@ function run(): void {
   running = true;
   const start = performance.now();
   try {
-    // At least one job a slice, so a job longer than a slice still makes progress.
+    // At least one job a slice, so a job longer than a slice still makes progress. A key or
+    // pointer event waiting ends the slice early: it is handled before the next one.
     do {
       const job = queue.values().next().value;
       if (!job) break;
@@ -51,7 +52,7 @@ function run(): void {
       ran.add(job);
       job();
       flushSync();
-    } while (performance.now() - start < SLICE_MS);
+    } while (performance.now() - start < SLICE_MS && !inputPending());
   } finally {
     running = false;
     performance.measure(AFTER_PAINT_MEASURE, { start });
@@ -60,6 +61,14 @@ function run(): void {
     // Here, so a job that throws does not stop the jobs after it.
     next();
   }
+}
+
+/** Whether input is waiting for the main thread (Chromium's isInputPending; false elsewhere). */
+function inputPending(): boolean {
+  if (typeof navigator === 'undefined') return false;
+  const scheduling = (navigator as Navigator & { scheduling?: { isInputPending?: () => boolean } })
+    .scheduling;
+  return scheduling?.isInputPending?.() ?? false;
 }
 
 function next(): void {
