@@ -29,9 +29,14 @@
   let error: string | null = $state(null);
   let lastValue: number | null = null;
 
+  // The value as this field writes it: a change elsewhere in the scene (every field's value is
+  // read from the one scene) leaves it equal, so the effect below does not run for it.
+  const valueText = $derived(shown(value));
+
   // Follow the scene when it changes from elsewhere (a drag, a preset, a step key).
   $effect(() => {
-    const v = value;
+    void valueText;
+    const v = untrack(() => value);
     untrack(() => {
       if (lastValue !== null && Object.is(v, lastValue)) return;
       lastValue = v;
