@@ -384,10 +384,10 @@ describe('the precision pair', () => {
         page.locator('[data-kind="precision-pair"] label[for="pair-distance"]').textContent(),
       )
       .toContain('1.00·10^8');
-    // One distance: the pair's slider moves the section's table and the URL with it.
+    // One distance: the pair's slider moves the section's field (and its table) and the URL.
     await expect
-      .poll(() => page.locator('label[for="distance-slider"]').textContent())
-      .toContain('10⁸');
+      .poll(() => page.locator('#precision input[aria-label="distance in radii"]').inputValue())
+      .toBe('100000000');
     await expect.poll(() => new URL(page.url()).hash).toContain('pd=100000000');
     await page.keyboard.press('Home');
     await expect
