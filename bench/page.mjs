@@ -5,7 +5,10 @@
 //
 // Method
 // - Main-thread work per input: in the page, N synthetic events (an `input` on the sphere's
-//   radius field; an arrow-key `keydown` on the sphere view's selected handle). For each:
+//   radius field; an arrow-key `keydown` on the sphere view's selected handle). No value repeats
+//   (radii 1.001, 1.002, …; the handle walks right and up in turn), as when a reader drags or
+//   types: the page keeps recently typeset formulas, and a value seen before would measure that
+//   cache, not the work of a new scene. For each:
 //   a rAF callback A is registered, t0 = now, the event is dispatched (the handler runs and the
 //   store changes), then ten chained microtasks let Svelte flush every effect (DOM and KaTeX),
 //   tDom = now; then a rAF callback B is registered. All rAF callbacks of the next frame run in
@@ -197,10 +200,10 @@ async function workPerInput(page, kind, runs) {
         const t0 = performance.now();
         if (i >= 10) starts.push(t0);
         if (kind === 'field') {
-          field.value = String(1 + ((i % 20) + 1) / 100);
+          field.value = String(1 + (i + 1) / 1000);
           field.dispatchEvent(new Event('input', { bubbles: true }));
         } else {
-          const key = i % 2 === 0 ? 'ArrowRight' : 'ArrowLeft';
+          const key = i % 2 === 0 ? 'ArrowRight' : 'ArrowUp';
           view.dispatchEvent(
             new KeyboardEvent('keydown', { key, bubbles: true, cancelable: true }),
           );
@@ -256,13 +259,19 @@ async function eventTiming(page, runs) {
     out[bucket] = [...reported, ...Array(Math.max(0, runs - reported.length)).fill(null)];
   };
   await radius.focus();
-  await collect('field', (i) => page.keyboard.press(i % 2 ? 'ArrowDown' : 'ArrowUp'));
+  // Every press a new scene (see the header): the radius only grows, the handle walks.
+  await collect('field', () => page.keyboard.press('ArrowUp'));
   await view.focus();
   await page.keyboard.press('Tab'); // select the first handle
-  await collect('handle', (i) => page.keyboard.press(i % 2 ? 'ArrowLeft' : 'ArrowRight'));
+  await collect('handle', (i) => page.keyboard.press(i % 2 ? 'ArrowUp' : 'ArrowRight'));
   await radius.focus();
   await page.keyboard.press('End');
-  await collect('typing', (i) => page.keyboard.press(i % 2 ? 'Backspace' : String(i % 10)));
+  // Digits appended to a radius whose first digits change every 6 presses (set without an
+  // input event, so not an interaction): each typed value is new.
+  await collect('typing', async (i) => {
+    if (i % 6 === 0) await radius.evaluate((el, v) => (el.value = v), `1.${100 + i / 6}`);
+    await page.keyboard.press(String((i * 7) % 10));
+  });
   return out;
 }
 
