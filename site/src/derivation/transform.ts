@@ -101,9 +101,9 @@ export function transformDerivation(scene: Scene): TransformDerivation {
     {
       id: 'compose',
       title: 'The object-to-world matrix',
-      sym: `M = T\\,R\\,S \\quad(\\text{scale, then rotate } x, y, z, \\text{ then translate})`,
+      sym: `M = T\\,R\\,S`,
       num: `M = ${matTex(m)}`,
-      why: 'The plane (and the sphere) are given in object space; M says where the object sits in the world.',
+      why: 'The plane (and the sphere) are given in object space; M says where the object sits in the world: it scales, then rotates about x, y and z, then translates.',
       terms: [],
     },
     {
