@@ -30,7 +30,7 @@
 
   const uid = $props.id();
   const H = 240;
-  const M = { l: 40, r: 18, t: 40, b: 50 }; // room for tick, window and off-scale labels
+  const M = { l: 40, r: 18, b: 50 }; // room for the f(t), tick and window labels
   let width = $state(0);
   const W = $derived(Math.max(300, width));
 
@@ -48,7 +48,35 @@
 
   const x0 = M.l;
   const x1 = $derived(W - M.r);
-  const y0 = M.t;
+  const inDom = (t: number): boolean => t >= dom.lo && t <= dom.hi;
+  /** Rough width of a 13 px label, to keep labels inside the plot's width. */
+  const textWidth = (text: string): number => text.length * 7.2;
+
+  /** Context values outside the drawn range, shown as arrows at the frame's edge. */
+  const offScale = $derived.by(() => {
+    const left: string[] = [];
+    const right: string[] = [];
+    const add = (t: number, name: string): void => {
+      if (Number.isNaN(t) || inDom(t)) return;
+      if (t === Infinity) return; // tMax = ∞ has its own arrow on the window
+      (t < dom.lo ? left : right).push(`${name} = ${formatNum(t, 6)}`);
+    };
+    add(tMin, 'tMin');
+    add(tMax, 'tMax');
+    if (tProbe !== undefined) add(tProbe, 'probe');
+    for (const [i, r] of finiteRoots.entries()) add(r, i === 0 ? 't₀' : 't₁');
+    const leftText = left.join(', ');
+    const rightText = right.join(', ');
+    // Both on one row unless they would run into each other; then the right one goes below.
+    const crowded =
+      leftText !== '' && rightText !== '' && textWidth(leftText + rightText) + 150 > x1 - x0;
+    const rows = crowded ? 2 : leftText || rightText ? 1 : 0;
+    return { left: leftText, right: rightText, crowded, rows };
+  });
+
+  // The top margin holds only the off-scale rows, so without them the frame starts near the
+  // top; H stays fixed so that the page below does not move when a row comes or goes.
+  const y0 = $derived(offScale.rows === 0 ? 10 : offScale.rows === 1 ? 24 : 40);
   const y1 = H - M.b;
   /** Screen x of t; values far outside are pinned a little past the frame (they get clipped). */
   function xs(t: number): number {
@@ -59,9 +87,6 @@
     const u = unlerp(yr.lo, yr.hi, g);
     return lerp(y1, y0, Math.max(-2, Math.min(3, u)));
   }
-  const inDom = (t: number): boolean => t >= dom.lo && t <= dom.hi;
-  /** Rough width of a 13 px label, to keep labels inside the plot's width. */
-  const textWidth = (text: string): number => text.length * 7.2;
   /** x and anchor for a label next to x, preferring `side`, flipped or pinned to stay inside. */
   function placeLabel(x: number, text: string, side: number): { x: number; anchor: string } {
     const w = textWidth(text);
@@ -122,22 +147,6 @@
       ];
     const labels = formatTicks(ts, niceStep(span, n));
     return ts.map((t, i) => ({ t, text: labels[i] ?? '' }));
-  });
-
-  /** Context values outside the drawn range, shown as arrows at the frame's edge. */
-  const offScale = $derived.by(() => {
-    const left: string[] = [];
-    const right: string[] = [];
-    const add = (t: number, name: string): void => {
-      if (Number.isNaN(t) || inDom(t)) return;
-      if (t === Infinity) return; // tMax = ∞ has its own arrow on the window
-      (t < dom.lo ? left : right).push(`${name} = ${formatNum(t, 6)}`);
-    };
-    add(tMin, 'tMin');
-    add(tMax, 'tMax');
-    if (tProbe !== undefined) add(tProbe, 'probe');
-    for (const [i, r] of finiteRoots.entries()) add(r, i === 0 ? 't₀' : 't₁');
-    return { left: left.join(', '), right: right.join(', ') };
   });
 
   const probe = $derived.by(() => {
@@ -223,9 +232,7 @@
         <text class="small halo off" x={x0} y="14">← {offScale.left} (off scale)</text>
       {/if}
       {#if offScale.right}
-        {@const crowded =
-          offScale.left !== '' && textWidth(offScale.left + offScale.right) + 150 > x1 - x0}
-        <text class="small halo off" x={x1} y={crowded ? 30 : 14} text-anchor="end">
+        <text class="small halo off" x={x1} y={offScale.crowded ? 30 : 14} text-anchor="end">
           {offScale.right} (off scale) →
         </text>
       {/if}
