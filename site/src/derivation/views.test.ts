@@ -6,7 +6,8 @@ import { planeDerivation } from './plane';
 import { rayDerivation } from './ray';
 import { sphereDerivation } from './sphere';
 import { transformDerivation } from './transform';
-import { geometricView, marksOf, planeView, rayView, sphereView } from './views';
+import { geometricView, planeView, sphereView } from './shapeViews';
+import { marksOf, rayView } from './views';
 import { transformView } from './transformView';
 
 const scene = (id: string) => presetById(id)!.scene;

@@ -8,7 +8,7 @@
   import { NUM_SPECS } from '../state/scene';
   import { geometricDerivation } from '../derivation/geometric';
   import { sphereDerivation } from '../derivation/sphere';
-  import { geometricView } from '../derivation/views';
+  import { geometricView } from '../derivation/shapeViews';
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
   import { ui } from '../state/ui.svelte';

@@ -8,7 +8,8 @@
   import PresetButtons from '../components/PresetButtons.svelte';
   import Tex from '../components/Tex.svelte';
   import { planeDerivation } from '../derivation/plane';
-  import { marksOf, planeView } from '../derivation/views';
+  import { marksOf } from '../derivation/views';
+  import { planeView } from '../derivation/shapeViews';
   import { sym } from '../derivation/colors';
   import { fmt } from '../derivation/fmt';
   import { store } from '../state/store.svelte';

@@ -10,7 +10,8 @@
   import PresetButtons from '../components/PresetButtons.svelte';
   import Tex from '../components/Tex.svelte';
   import { sphereDerivation } from '../derivation/sphere';
-  import { marksOf, sphereView } from '../derivation/views';
+  import { marksOf } from '../derivation/views';
+  import { sphereView } from '../derivation/shapeViews';
   import { sym } from '../derivation/colors';
   import { NUM_SPECS } from '../state/scene';
   import { store } from '../state/store.svelte';

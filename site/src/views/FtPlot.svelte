@@ -4,7 +4,8 @@
   // props (computed by the library); evaluating the curve here is only drawing it.
   import { paletteVars } from './palette';
   import { formatDistinct, formatNum, formatTicks, niceStep, niceTicks } from './format';
-  import { ftDomain, ftSamples, ftShape, ftYRange, lerp, unlerp } from './scale';
+  import { ftDomain, ftSamples, ftShape, ftYRange } from './ftScale';
+  import { lerp, unlerp } from './scale';
   import { Held } from '../components/held.svelte';
 
   const props: {

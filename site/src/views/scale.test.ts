@@ -1,14 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import {
-  brokenScale,
-  clusterValues,
-  ftDomain,
-  ftSamples,
-  ftShape,
-  ftYRange,
-  unlerp,
-} from './scale';
+import { brokenScale, clusterValues, unlerp } from './scale';
+import { ftDomain, ftSamples, ftShape, ftYRange } from './ftScale';
 
 const seed = Number(process.env.FC_SEED ?? Date.now() % 2 ** 31);
 console.log(`scale.test.ts fast-check seed ${seed} (rerun with FC_SEED=${seed})`);

@@ -12,7 +12,8 @@
   import { sphereDerivation } from '../../derivation/sphere';
   import { geometricDerivation } from '../../derivation/geometric';
   import { transformDerivation } from '../../derivation/transform';
-  import { geometricView, marksOf, planeView, rayView, sphereView } from '../../derivation/views';
+  import { marksOf, rayView } from '../../derivation/views';
+  import { geometricView, planeView, sphereView } from '../../derivation/shapeViews';
   import { transformView } from '../../derivation/transformView';
   import { at } from 'rayhit';
 
