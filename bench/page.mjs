@@ -362,7 +362,7 @@ try {
     etRow('Event Timing duration, all trusted key input', allEt, true),
     etRow('  radius field arrow keys', et.field, false),
     etRow('  3D handle arrow keys', et.handle, false),
-    etRow('  typing digits and Backspace', et.typing, false),
+    etRow('  typing digits', et.typing, false),
     row(
       `time to first render: intro + section 1 typeset, its 3D view drawn (${LOADS} cold loads)`,
       median(first),
