@@ -38,7 +38,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { cpus, loadavg } from 'node:os';
-import { chromium } from 'playwright-core';
+import { launchChromium } from '../scripts/chromium.mjs';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const DIST = `${ROOT}site/${process.env.RAYHIT_DIST ?? 'dist'}/`;
@@ -284,18 +284,7 @@ const p98Event = (xs) => {
 };
 
 const server = await serve();
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-  args: [
-    '--headless=new',
-    '--no-sandbox',
-    '--disable-gpu',
-    '--use-angle=swiftshader',
-    '--enable-unsafe-swiftshader',
-    '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1',
-    '--component-updater=url-source=http://127.0.0.1:9',
-  ],
-});
+const browser = await launchChromium();
 try {
   const loads = [];
   for (let i = 0; i < LOADS; i++) loads.push(await loadMetrics(browser, server.origin));

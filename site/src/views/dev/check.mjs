@@ -9,7 +9,7 @@ import { mkdirSync } from 'node:fs';
 import { extname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { inflateSync } from 'node:zlib';
-import { chromium } from 'playwright-core';
+import { launchChromium } from '../../../../scripts/chromium.mjs';
 
 /** The RGB of pixel (0, 0) of an 8-bit, non-interlaced PNG (what Chromium's screenshots are). */
 function firstPixel(png) {
@@ -44,18 +44,7 @@ const server = createServer(async (req, res) => {
 await new Promise((r) => server.listen(0, '127.0.0.1', r));
 const base = `http://127.0.0.1:${server.address().port}/views-demo.html`;
 
-const browser = await chromium.launch({
-  executablePath: '/usr/bin/chromium',
-  args: [
-    '--headless=new',
-    '--no-sandbox',
-    '--disable-gpu',
-    '--use-angle=swiftshader',
-    '--enable-unsafe-swiftshader',
-    '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1',
-    '--component-updater=url-source=http://127.0.0.1:9',
-  ],
-});
+const browser = await launchChromium();
 
 const problems = [];
 async function open(query, viewport, opts = {}) {
