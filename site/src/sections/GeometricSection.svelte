@@ -2,10 +2,8 @@
   import View3D from '../components/View3D.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
-  import VecField from '../components/VecField.svelte';
-  import NumberField from '../components/NumberField.svelte';
-  import { sym } from '../derivation/colors';
-  import { NUM_SPECS } from '../state/scene';
+  import SphereFields from '../components/SphereFields.svelte';
+  import RayFields from '../components/RayFields.svelte';
   import { geometricDerivation } from '../derivation/geometric';
   import { sphereDerivation } from '../derivation/sphere';
   import { geometricView } from '../derivation/shapeViews';
@@ -47,28 +45,8 @@
         The scene is the one from section 4: change C, r or the ray there or here, and both
         derivations follow.
       </p>
-      <VecField
-        path="sphere.center"
-        value={store.current.sphere.center}
-        legend="centre"
-        tex={sym('C')}
-      />
-      <div class="controls-row">
-        <NumberField
-          path="sphere.radius"
-          spec={NUM_SPECS['sphere.radius']}
-          label="radius r"
-          labelTex="radius r"
-          value={store.current.sphere.radius}
-        />
-      </div>
-      <VecField path="ray.origin" value={store.current.ray.origin} legend="origin" tex={sym('O')} />
-      <VecField
-        path="ray.direction"
-        value={store.current.ray.direction}
-        legend="direction"
-        tex={sym('D')}
-      />
+      <SphereFields />
+      <RayFields />
     </div>
   </div>
 </section>

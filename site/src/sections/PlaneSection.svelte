@@ -4,6 +4,7 @@
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
   import VecField from '../components/VecField.svelte';
+  import RayFields from '../components/RayFields.svelte';
   import RangeFields from '../components/RangeFields.svelte';
   import PresetButtons from '../components/PresetButtons.svelte';
   import Tex from '../components/Tex.svelte';
@@ -114,13 +115,7 @@
         legend="normal"
         tex={sym('n')}
       />
-      <VecField path="ray.origin" value={store.current.ray.origin} legend="origin" tex={sym('O')} />
-      <VecField
-        path="ray.direction"
-        value={store.current.ray.direction}
-        legend="direction"
-        tex={sym('D')}
-      />
+      <RayFields />
       <RangeFields />
     </div>
   </div>

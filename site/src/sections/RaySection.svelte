@@ -3,7 +3,7 @@
   import TLine from '../views/TLine.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
-  import VecField from '../components/VecField.svelte';
+  import RayFields from '../components/RayFields.svelte';
   import NumberField from '../components/NumberField.svelte';
   import Tex from '../components/Tex.svelte';
   import { rayDerivation } from '../derivation/ray';
@@ -76,13 +76,7 @@
           value={store.current.tProbe}
         />
       </div>
-      <VecField path="ray.origin" value={store.current.ray.origin} legend="origin" tex={sym('O')} />
-      <VecField
-        path="ray.direction"
-        value={store.current.ray.direction}
-        legend="direction"
-        tex={sym('D')}
-      />
+      <RayFields />
     </div>
   </div>
 </section>

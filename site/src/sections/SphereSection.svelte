@@ -4,8 +4,8 @@
   import TLine from '../views/TLine.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
-  import VecField from '../components/VecField.svelte';
-  import NumberField from '../components/NumberField.svelte';
+  import SphereFields from '../components/SphereFields.svelte';
+  import RayFields from '../components/RayFields.svelte';
   import RangeFields from '../components/RangeFields.svelte';
   import PresetButtons from '../components/PresetButtons.svelte';
   import Tex from '../components/Tex.svelte';
@@ -13,7 +13,6 @@
   import { marksOf } from '../derivation/views';
   import { sphereView } from '../derivation/shapeViews';
   import { sym } from '../derivation/colors';
-  import { NUM_SPECS } from '../state/scene';
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
   import { ui } from '../state/ui.svelte';
@@ -87,28 +86,8 @@
         {d.summary}
       </p>
       <PresetButtons section="sphere" />
-      <VecField
-        path="sphere.center"
-        value={store.current.sphere.center}
-        legend="centre"
-        tex={sym('C')}
-      />
-      <div class="controls-row">
-        <NumberField
-          path="sphere.radius"
-          spec={NUM_SPECS['sphere.radius']}
-          label="radius r"
-          labelTex="radius r"
-          value={store.current.sphere.radius}
-        />
-      </div>
-      <VecField path="ray.origin" value={store.current.ray.origin} legend="origin" tex={sym('O')} />
-      <VecField
-        path="ray.direction"
-        value={store.current.ray.direction}
-        legend="direction"
-        tex={sym('D')}
-      />
+      <SphereFields />
+      <RayFields />
       <RangeFields />
     </div>
   </div>
