@@ -1,13 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import katex from 'katex';
 import { typesetInto, type TexNode } from './texDom';
-import { PRESETS } from '../state/presets';
-import { DEFAULT_SCENE, type Scene } from '../state/scene';
-import { rayDerivation } from '../derivation/ray';
-import { planeDerivation } from '../derivation/plane';
-import { sphereDerivation } from '../derivation/sphere';
-import { geometricDerivation } from '../derivation/geometric';
-import { transformDerivation } from '../derivation/transform';
+import { stepSequences } from '../test-support/derivationSteps';
 
 // A small DOM with what KaTeX's toNode and texDom use. It counts the nodes it creates and the
 // texts it changes, so a test can tell a patch that kept the unchanged nodes from one that
@@ -118,39 +112,11 @@ function fresh(tex: string): string {
   return el.serialize();
 }
 
-function isStep(x: unknown): x is { id: string; num: string } {
-  return (
-    typeof x === 'object' &&
-    x !== null &&
-    typeof (x as { id?: unknown }).id === 'string' &&
-    typeof (x as { num?: unknown }).num === 'string'
-  );
-}
-
-/** Each step's numeric TeX line, one sequence per step id, over the default scene and presets. */
+/** Each step's numeric TeX line, one sequence per step, over the default scene and presets. */
 function lineSequences(): string[][] {
-  const derive = [
-    rayDerivation,
-    planeDerivation,
-    sphereDerivation,
-    geometricDerivation,
-    transformDerivation,
-  ] as const;
-  const scenes: Scene[] = [DEFAULT_SCENE, ...PRESETS.map((p) => p.scene)];
-  const byStep = new Map<string, string[]>();
-  derive.forEach((d, k) => {
-    for (const scene of scenes)
-      for (const [field, value] of Object.entries(d(scene))) {
-        // Every list of steps (steps, origin, halfB …) and every single step (minTrap).
-        const steps = (Array.isArray(value) ? value : [value]) as unknown[];
-        for (const step of steps) {
-          if (!isStep(step)) continue;
-          const key = `${k}:${field}:${step.id}`;
-          byStep.set(key, [...(byStep.get(key) ?? []), `\\displaystyle ${step.num}`]);
-        }
-      }
-  });
-  return [...byStep.values()];
+  return [...stepSequences().values()].map((seq) =>
+    seq.map((step) => `\\displaystyle ${step.num}`),
+  );
 }
 
 describe('typesetInto', () => {

@@ -11,13 +11,7 @@ import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { KATEX_TRUST_ONLY } from '../../vite.config';
-import { PRESETS } from '../state/presets';
-import { DEFAULT_SCENE } from '../state/scene';
-import { rayDerivation } from '../derivation/ray';
-import { planeDerivation } from '../derivation/plane';
-import { sphereDerivation } from '../derivation/sphere';
-import { geometricDerivation } from '../derivation/geometric';
-import { transformDerivation } from '../derivation/transform';
+import { texLines } from '../test-support/derivationSteps';
 
 type Katex = typeof katexDist;
 
@@ -28,27 +22,6 @@ async function katexFromSource(): Promise<Katex> {
   // A variable specifier: the type checker must not follow it into KaTeX's sources.
   const entry = 'katex/katex.ts';
   return ((await import(/* @vite-ignore */ entry)) as { default: Katex }).default;
-}
-
-/** Every step's symbolic and numeric TeX line. */
-function texLines(): string[] {
-  const lines = new Set<string>();
-  const derivations = [
-    rayDerivation,
-    planeDerivation,
-    sphereDerivation,
-    geometricDerivation,
-    transformDerivation,
-  ] as const;
-  for (const scene of [DEFAULT_SCENE, ...PRESETS.map((p) => p.scene)]) {
-    for (const derive of derivations) {
-      for (const step of derive(scene).steps) {
-        lines.add(step.sym);
-        lines.add(step.num);
-      }
-    }
-  }
-  return [...lines];
 }
 
 test('KaTeX built from its sources renders every derivation line as the prebuilt bundle does', async () => {
