@@ -21,8 +21,10 @@ export { intersectRaySphere, intersectRaySphereF32 } from './sphere.js';
 export {
   planeSteps,
   sphereSteps,
+  type PlaneScaled,
   type PlaneSteps,
   type RootChoice,
+  type SphereScaled,
   type SphereSteps,
 } from './steps.js';
 export {
