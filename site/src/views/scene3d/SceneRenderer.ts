@@ -410,12 +410,31 @@ export class SceneRenderer {
     }
     this.placeTickBars(TICK_PX * tubeScale);
     this.renderer.render(this.scene, this.camera);
+    this.submit();
     // Handle labels first (they never move), then markers, notes and ticks: the later ones
     // step around the earlier ones.
     const rank = { handle: 0, marker: 1, note: 2, tick: 3 } as const;
     const labels = [...this.handleLabels, ...this.labels].sort((p, q) => rank[p.cls] - rank[q.cls]);
     this.onRender({ labels, labelPoints: labels.map((l) => this.project(l.anchor)) });
     this.loadControls();
+  }
+
+  /**
+   * Starts drawing the frame now. Left alone, its commands wait until the compositor's commit
+   * asks for the canvas, and on a CPU renderer (which must copy the canvas into a software
+   * compositor) that commit then waits for the whole draw, 10–15 ms at every input. A fence
+   * with the flush bit makes the GPU process submit the work at once (a plain flush only moves
+   * the commands across), so the draw runs beside this frame's style, layout and paint.
+   */
+  private submit(): void {
+    const gl = this.renderer.getContext();
+    if (!(gl instanceof WebGL2RenderingContext)) return;
+    const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    if (sync) {
+      gl.clientWaitSync(sync, gl.SYNC_FLUSH_COMMANDS_BIT, 0);
+      gl.deleteSync(sync);
+    }
+    gl.flush();
   }
 
   /** Canvas-pixel position of a point in view units. */
