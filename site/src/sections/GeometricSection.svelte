@@ -2,6 +2,7 @@
   import View3D from '../components/View3D.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
+  import Summary from '../components/Summary.svelte';
   import SphereFields from '../components/SphereFields.svelte';
   import RayFields from '../components/RayFields.svelte';
   import { geometricDerivation } from '../derivation/geometric';
@@ -9,7 +10,6 @@
   import { geometricView } from '../derivation/shapeViews';
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
-  import { ui } from '../state/ui.svelte';
 
   const view = new SectionScene();
   const g = $derived(geometricDerivation(view.scene));
@@ -40,7 +40,7 @@
         propose={store.propose}
         label="The sphere, the foot of the perpendicular from C and the half-chord"
       />
-      <p class="summary" aria-live={ui.active === 'geometric' ? 'polite' : 'off'}>{g.summary}</p>
+      <Summary section="geometric" text={g.summary} />
       <p class="prose">
         The scene is the one from section 4: change C, r or the ray there or here, and both
         derivations follow.

@@ -3,6 +3,7 @@
   import TLine from '../views/TLine.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
+  import Summary from '../components/Summary.svelte';
   import VecField from '../components/VecField.svelte';
   import RayFields from '../components/RayFields.svelte';
   import RangeFields from '../components/RangeFields.svelte';
@@ -15,7 +16,6 @@
   import { fmt } from '../derivation/fmt';
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
-  import { ui } from '../state/ui.svelte';
 
   const view = new SectionScene();
   const d = $derived(planeDerivation(view.scene));
@@ -94,14 +94,7 @@
     </div>
     <div class="side controls">
       <View3D {model} propose={store.propose} label="The ray and the plane (P − P₀)·n = 0" />
-      <p
-        class="summary"
-        class:hit
-        class:miss={!hit}
-        aria-live={ui.active === 'plane' ? 'polite' : 'off'}
-      >
-        {d.summary}
-      </p>
+      <Summary section="plane" text={d.summary} {hit} />
       <PresetButtons section="plane" />
       <VecField
         path="plane.point"

@@ -3,6 +3,7 @@
   import TLine from '../views/TLine.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
+  import Summary from '../components/Summary.svelte';
   import RayFields from '../components/RayFields.svelte';
   import NumberField from '../components/NumberField.svelte';
   import Tex from '../components/Tex.svelte';
@@ -12,7 +13,6 @@
   import { NUM_SPECS } from '../state/scene';
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
-  import { ui } from '../state/ui.svelte';
 
   const view = new SectionScene();
   const d = $derived(rayDerivation(view.scene));
@@ -55,7 +55,7 @@
     </div>
     <div class="side controls">
       <View3D {model} propose={store.propose} label="The ray R(t) = O + tD and the point at t" />
-      <p class="summary" aria-live={ui.active === 'ray' ? 'polite' : 'off'}>{d.summary}</p>
+      <Summary section="ray" text={d.summary} />
       <!-- t is this section's subject: its slider comes first, in view beside the 3D view -->
       <div class="probe">
         <label for="t-slider">t along the ray</label>

@@ -4,6 +4,7 @@
   import TLine from '../views/TLine.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
+  import Summary from '../components/Summary.svelte';
   import SphereFields from '../components/SphereFields.svelte';
   import RayFields from '../components/RayFields.svelte';
   import RangeFields from '../components/RangeFields.svelte';
@@ -15,7 +16,6 @@
   import { sym } from '../derivation/colors';
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
-  import { ui } from '../state/ui.svelte';
 
   const view = new SectionScene();
   const d = $derived(sphereDerivation(view.scene));
@@ -77,14 +77,7 @@
     </div>
     <div class="side controls">
       <View3D {model} propose={store.propose} label="The ray and the sphere |P − C| = r" />
-      <p
-        class="summary"
-        class:hit
-        class:miss={!hit}
-        aria-live={ui.active === 'sphere' ? 'polite' : 'off'}
-      >
-        {d.summary}
-      </p>
+      <Summary section="sphere" text={d.summary} {hit} />
       <PresetButtons section="sphere" />
       <SphereFields />
       <RayFields />

@@ -2,6 +2,7 @@
   import View3D from '../components/View3D.svelte';
   import Steps from '../components/Steps.svelte';
   import Legend from '../components/Legend.svelte';
+  import Summary from '../components/Summary.svelte';
   import VecField from '../components/VecField.svelte';
   import PresetButtons from '../components/PresetButtons.svelte';
   import { transformDerivation } from '../derivation/transform';
@@ -9,7 +10,6 @@
   import { sym } from '../derivation/colors';
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
-  import { ui } from '../state/ui.svelte';
 
   const view = new SectionScene();
   const d = $derived(transformDerivation(view.scene));
@@ -44,14 +44,7 @@
         propose={store.propose}
         label="The plane and the unit sphere moved by M, with the right and the wrong normal"
       />
-      <p
-        class="summary"
-        class:hit
-        class:miss={!hit}
-        aria-live={ui.active === 'transform' ? 'polite' : 'off'}
-      >
-        {d.summary}
-      </p>
+      <Summary section="transform" text={d.summary} {hit} />
       <PresetButtons section="transform" />
       <VecField
         path="transform.translate"
