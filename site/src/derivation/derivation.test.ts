@@ -104,11 +104,14 @@ describe('derivations', () => {
     expect(d.solved.a).toBe(0);
     expect(d.solved.discSign).toBe(1);
     expect(formula.why.startsWith('Δ > 0')).toBe(true);
-    expect(formula.why).toContain(`multiplies D by 2^${d.solved.scaleD}`);
+    expect(d.steps.find((st) => st.id === 'scale')!.why).toContain(
+      `multiplies D by 2^${d.solved.scaleD}`,
+    );
     expect(d.solved.scaleD).toBeGreaterThan(900);
     // At the default scene nothing is scaled and nothing is said.
     const plain0 = sphereDerivation(DEFAULT_SCENE);
     expect([plain0.solved.scaleD, plain0.solved.scaleL]).toEqual([0, 0]);
+    expect(plain0.steps.map((st) => st.id)).not.toContain('scale');
     expect(plain0.steps.find((st) => st.id === 'formula')!.why).not.toContain('2^');
   });
 

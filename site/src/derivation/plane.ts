@@ -2,6 +2,7 @@ import { at, planeSteps, type PlaneSteps, type ReasonName } from 'rayhit';
 import type { Scene } from '../state/scene';
 import { col, sym } from './colors';
 import { fmt, fmtp, fmtVec, plain } from './fmt';
+import { planeScaleStep, planeUnscaleStep, tilde } from './scaled';
 import type { Step } from './types';
 
 export interface PlaneDerivation {
@@ -18,6 +19,7 @@ const D = sym('D');
 const N = sym('n');
 const P0 = sym('P0');
 const T = sym('t');
+const W = '\\tilde{\\mathbf{W}}';
 
 /** Why the current case is what it is, in one sentence. */
 export function planeCaseWhy(s: PlaneSteps): string {
@@ -25,7 +27,8 @@ export function planeCaseWhy(s: PlaneSteps): string {
     case 'hit':
       return 't lies in [tMin, tMax]: the ray hits the plane.';
     case 'parallel':
-      if (s.denom !== 0) {
+      // The kernel's own n·D: divided back from a scaled problem it may have underflowed to 0.
+      if ((s.scaled ?? s).denom !== 0) {
         return 'D·n is so small that the quotient is not a finite number: the ray is parallel to within rounding, and no finite t exists.';
       }
       return s.tRaw === Infinity
@@ -51,10 +54,14 @@ function rangeTex(tMin: number, tMax: number): string {
 }
 
 function decideTex(s: PlaneSteps, tMin: number, tMax: number): string {
+  const z = s.scaled;
   switch (s.case) {
     case 'hit':
       return `${T} = ${fmt(s.t)} \\in ${rangeTex(tMin, tMax)} \\Rightarrow \\text{hit}`;
     case 'parallel':
+      if (z && z.denom === 0) {
+        return `${tilde('D')}\\cdot${tilde('n')} = 0,\\ ${W}\\cdot${tilde('n')} = ${fmt(z.numer)} \\ne 0 \\Rightarrow \\text{parallel}`;
+      }
       return s.denom === 0
         ? `${D}\\cdot${N} = 0,\\ (${P0} - ${O})\\cdot${N} = ${fmt(s.numer)} \\ne 0 \\Rightarrow \\text{parallel}`
         : `${T} = ${fmt(s.tRaw)} \\text{ is not finite} \\Rightarrow \\text{parallel}`;
@@ -118,7 +125,11 @@ export function planeDerivation(scene: Scene): PlaneDerivation {
     },
   ];
 
-  const denomZero = s.valid && s.denom === 0;
+  // At extreme scales the numeric lines from 'scale' to 'unscale' are the scaled problem's, which
+  // the library solved: its dot products are the reader's times one power of two, t is the same.
+  const z = s.scaled;
+  const q = z ?? s;
+  const denomZero = s.valid && q.denom === 0;
   const steps: Step[] = [
     {
       id: 'eq',
@@ -136,11 +147,12 @@ export function planeDerivation(scene: Scene): PlaneDerivation {
       why: 'Every point of the ray is O + tD; we want the t whose point lies on the plane.',
       terms: ['O', 'D', 't', 'P0', 'n'],
     },
+    ...(z ? [planeScaleStep(z)] : []),
     {
       id: 'distribute',
       title: 'Distribute the dot product, take t out',
       sym: `(${O} - ${P0})\\cdot${N} + ${T}\\,(${D}\\cdot${N}) = 0`,
-      num: `${fmtp(-s.numer)} + ${T}\\cdot${fmtp(s.denom)} = 0`,
+      num: `${fmtp(-q.numer)} + ${T}\\cdot${fmtp(q.denom)} = 0`,
       why: 'The dot product distributes over sums, and a scalar factor comes out: (tD)·n = t(D·n). What is left is linear in t.',
       terms: ['O', 'P0', 'n', 't', 'D'],
     },
@@ -148,7 +160,9 @@ export function planeDerivation(scene: Scene): PlaneDerivation {
       id: 'dots',
       title: 'Two numbers decide everything',
       sym: `${D}\\cdot${N} = D_x n_x + D_y n_y + D_z n_z,\\qquad (${P0} - ${O})\\cdot${N}`,
-      num: `${D}\\cdot${N} = ${dotTex(d, n)} = ${col('D', fmt(s.denom))},\\qquad (${P0} - ${O})\\cdot${N} = ${fmt(s.numer)}`,
+      num: z
+        ? `${tilde('D')}\\cdot${tilde('n')} = ${dotTex(z.D, z.n)} = ${col('D', fmt(z.denom))},\\qquad ${W}\\cdot${tilde('n')} = ${fmt(z.numer)}`
+        : `${D}\\cdot${N} = ${dotTex(d, n)} = ${col('D', fmt(s.denom))},\\qquad (${P0} - ${O})\\cdot${N} = ${fmt(s.numer)}`,
       why: 'D·n is how fast the ray approaches the plane; n·(P₀ − O) is how far the origin is from it (in units of |n|).',
       terms: ['D', 'n', 'P0', 'O'],
     },
@@ -156,7 +170,7 @@ export function planeDerivation(scene: Scene): PlaneDerivation {
       id: 'isolate',
       title: 'Isolate t: one division, no quadratic',
       sym: `${T} = \\dfrac{(${P0} - ${O})\\cdot${N}}{${D}\\cdot${N}}`,
-      num: `${T} = \\dfrac{${fmt(s.numer)}}{${fmt(s.denom)}} = ${fmt(s.tRaw)}`,
+      num: `${T} = \\dfrac{${fmt(q.numer)}}{${fmt(q.denom)}} = ${fmt(q.tRaw)}`,
       why: !denomZero
         ? 'The equation is linear in t, so it has exactly one solution when D·n ≠ 0.'
         : Number.isNaN(s.tRaw)
@@ -164,6 +178,7 @@ export function planeDerivation(scene: Scene): PlaneDerivation {
           : 'Division by zero is not a compile error: IEEE 754 gives ±∞ at run time (the sign follows the signs of the numerator and of the zero), and +∞ ≥ tMin would count as a hit if unchecked — test D·n = 0 first.',
       terms: ['t', 'P0', 'O', 'n', 'D'],
     },
+    ...(z ? [planeUnscaleStep(s, z)] : []),
     {
       id: 'decide',
       title: 'Decide the case',

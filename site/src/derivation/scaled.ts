@@ -1,10 +1,139 @@
-import type { SphereSteps } from 'rayhit';
+// The steps that frame a scaled problem: at extreme scales the library multiplies some inputs by
+// exact powers of two before squaring them, and the derivation is then written out for the
+// scaled problem the library solved (tilded symbols), between a line that says what was scaled
+// and a line that carries the answer back to the reader's numbers.
+import type { PlaneScaled, PlaneSteps, SphereScaled, SphereSteps } from 'rayhit';
+import { TERM_TEX, col, sym, type Term } from './colors';
+import { fmt, fmtp, fmtVec, plain } from './fmt';
+import type { Step } from './types';
+
+/** The scaled problem's symbol for a term: the term's own symbol with a tilde, in its colour. */
+export function tilde(term: Term): string {
+  return col(term, `\\tilde{${TERM_TEX[term]}}`);
+}
+
+/** 2^{k} as TeX, the exponent written by the formatter. */
+export function pow2(k: number): string {
+  return `2^{${fmt(k)}}`;
+}
+
+/** x·2^k for display, in two factors so that neither overflows on its own (|k| ≤ 2046). */
+export function times2(x: number, k: number): number {
+  const h = Math.trunc(k / 2);
+  return x * 2 ** h * 2 ** (k - h);
+}
 
 /**
- * Said when the kernel scaled the problem first: squaring the numbers as given would overflow or
- * underflow, so some values written out at this scale show 0 or ∞ where the kernel's did not.
+ * Which numbers could not be multiplied as given, in words: those scaled by 2^±100 or more, far
+ * past the range the library computes unscaled ('' when every scaling was mild).
  */
-export function scaledNote(s: SphereSteps): string {
-  if (s.scaleD === 0 && s.scaleL === 0) return '';
-  return ` (The library first multiplies D by 2^${s.scaleD} and L and r by 2^${s.scaleL} — exact, so every sign and root is kept — because squaring your numbers as given would overflow or underflow; the values written out here are divided back, and may show 0 or ∞ where the kernel's did not. The sign of Δ is the kernel's.)`;
+function tooFar(names: readonly [string, number][], what: readonly [string, string]): string {
+  const side = (small: boolean): string | null => {
+    const n = names.filter(([, k]) => (small ? k >= 100 : k <= -100)).map(([name]) => name);
+    if (n.length === 0) return null;
+    const many = n.length > 1 || n[0]!.includes(' and ');
+    const [are, their] = many ? ['are', what[1]] : ['is', what[0]];
+    return small
+      ? `${n.join(', ')} ${are} so small that ${their} would fall below the smallest double`
+      : `${n.join(', ')} ${are} so large that ${their} would pass the largest double`;
+  };
+  const said = [side(true), side(false)].filter((x) => x !== null);
+  return said.length > 0 ? ` (${said.join('; ')})` : '';
+}
+
+/** "D by 2^532, and L and r by 2^-1", leaving out what the library did not scale. */
+export function multiplies(parts: readonly [string, number][]): string {
+  return parts
+    .filter(([, k]) => k !== 0)
+    .map(([what, k]) => `${what} by 2^${k}`)
+    .join(', and ');
+}
+
+const EXACT =
+  'A power of two only moves the exponent, so nothing is rounded: every sign, every zero test and every root is kept, and the lines below are written with the numbers of this scaled problem, as the library computed them.';
+
+/** The first step of a scaled sphere derivation: what was multiplied by which power of two. */
+export function sphereScaleStep(s: SphereSteps, z: SphereScaled): Step {
+  const [D, L, R, T] = [sym('D'), sym('L'), sym('r'), sym('t')];
+  const why = tooFar(
+    [
+      ['|D|', s.scaleD],
+      ['|L| and r', s.scaleL],
+    ],
+    ['its square', 'their squares'],
+  );
+  return {
+    id: 'scale',
+    title: 'Scale first, by exact powers of two',
+    sym: `${tilde('D')} = 2^{k_D}${D},\\ ${tilde('L')} = 2^{k_L}${L},\\ ${tilde('r')} = 2^{k_L}${R}:\\quad |${tilde('L')} + ${tilde('t')}${tilde('D')}|^2 = ${tilde('r')}^2,\\ ${T} = 2^{k_D - k_L}\\,${tilde('t')}`,
+    num: `${tilde('D')} = ${pow2(s.scaleD)}\\,${D} = ${fmtVec(z.D)},\\quad ${tilde('L')} = ${pow2(s.scaleL)}\\,${L} = ${fmtVec(z.L)},\\quad ${tilde('r')} = ${fmt(z.r)}`,
+    why: `Squaring your numbers as given would leave the range of a double${why}, so the library first multiplies ${multiplies(
+      [
+        ['D', s.scaleD],
+        ['L and r', s.scaleL],
+      ],
+    )}. ${EXACT}`,
+    terms: ['D', 'L', 'r', 't'],
+  };
+}
+
+/** The last step of a scaled sphere derivation: the roots carried back to the reader's t. */
+export function sphereUnscaleStep(s: SphereSteps, z: SphereScaled): Step {
+  const k = pow2(z.tExp);
+  const real = z.t0 === z.t0;
+  const lost = real && (!Number.isFinite(s.t0) || !Number.isFinite(s.t1));
+  return {
+    id: 'unscale',
+    title: 'Back to your t',
+    sym: `${sym('t')} = 2^{k_D - k_L}\\,${tilde('t')}`,
+    num: real
+      ? `t_0 = ${k}\\cdot${fmtp(z.t0)} = ${fmt(s.t0)},\\quad t_1 = ${k}\\cdot${fmtp(z.t1)} = ${fmt(s.t1)}`
+      : `${tilde('Delta')} < 0:\\ \\text{no root to carry back}`,
+    why: !real
+      ? `With no real root there is nothing to carry back: Δ is Δ̃ times 2^${-2 * (s.scaleD + s.scaleL)}, a positive number, so it has the same sign.`
+      : lost
+        ? `Multiplying by 2^${z.tExp} is exact while the result is a double; here it is past the largest one (about 1.8 × 10³⁰⁸), so your t rounds to ∞ although the scaled roots are finite.`
+        : `Multiplying by 2^${z.tExp} only moves the exponent: these are the library's own t0 and t1 for your numbers, bit for bit.`,
+    terms: ['t'],
+  };
+}
+
+/** The first step of a scaled plane derivation. */
+export function planeScaleStep(z: PlaneScaled): Step {
+  const [D, N, O, P0] = [sym('D'), sym('n'), sym('O'), sym('P0')];
+  const W = '\\tilde{\\mathbf{W}}';
+  const why = tooFar(
+    [
+      ['n', z.scaleN],
+      ['D and P₀ − O', z.scaleW],
+    ],
+    ['its products', 'their products'],
+  );
+  return {
+    id: 'scale',
+    title: 'Scale first, by exact powers of two',
+    sym: `${tilde('n')} = 2^{k_n}${N},\\ ${tilde('D')} = 2^{k_W}${D},\\ ${W} = 2^{k_W}(${P0} - ${O}):\\quad ${W}\\cdot${tilde('n')} = 2^{k_n + k_W}\\,(${P0} - ${O})\\cdot${N},\\ ${tilde('D')}\\cdot${tilde('n')} = 2^{k_n + k_W}\\,${D}\\cdot${N}`,
+    num: `${tilde('n')} = ${pow2(z.scaleN)}\\,${N} = ${fmtVec(z.n)},\\quad ${tilde('D')} = ${pow2(z.scaleW)}\\,${D} = ${fmtVec(z.D)},\\quad ${W} = ${fmtVec(z.W)}`,
+    why: `Multiplying your numbers as given would leave the range of a double${why}, so the library first multiplies ${multiplies(
+      [
+        ['n', z.scaleN],
+        ['D and P₀ − O', z.scaleW],
+      ],
+    )}. Both dot products are then your own times the same 2^${z.scaleN + z.scaleW}. ${EXACT}`,
+    terms: ['n', 'D', 'P0', 'O'],
+  };
+}
+
+/** The last plane step before the case is decided: the common power of two cancels from t. */
+export function planeUnscaleStep(s: PlaneSteps, z: PlaneScaled): Step {
+  const [D, N, O, P0, T] = [sym('D'), sym('n'), sym('O'), sym('P0'), sym('t')];
+  const k = z.scaleN + z.scaleW;
+  return {
+    id: 'unscale',
+    title: 'Back to your numbers: the powers of two cancel',
+    sym: `${T} = \\dfrac{2^{k_n + k_W}\\,(${P0} - ${O})\\cdot${N}}{2^{k_n + k_W}\\,${D}\\cdot${N}} = \\dfrac{(${P0} - ${O})\\cdot${N}}{${D}\\cdot${N}}`,
+    num: `(${P0} - ${O})\\cdot${N} = ${pow2(-k)}\\cdot${fmtp(z.numer)},\\quad ${D}\\cdot${N} = ${pow2(-k)}\\cdot${fmtp(z.denom)},\\quad ${T} = ${fmt(z.tRaw)}`,
+    why: `Your two dot products are the scaled ones times 2^${-k}, so their quotient is the same t, exactly; divided back to your scale they come out as ${plain(s.numer)} and ${plain(s.denom)}.`,
+    terms: ['P0', 'O', 'n', 'D', 't'],
+  };
 }

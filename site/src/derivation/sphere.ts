@@ -1,7 +1,7 @@
 import { dot, sphereSteps, type ReasonName, type SphereSteps } from 'rayhit';
 import type { Scene } from '../state/scene';
 import { col, sym } from './colors';
-import { scaledNote } from './scaled';
+import { multiplies, pow2, sphereScaleStep, sphereUnscaleStep, tilde } from './scaled';
 import { fmt, fmtp, fmtVec, plain } from './fmt';
 import type { Step } from './types';
 
@@ -83,7 +83,13 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
   const s = sphereSteps(ray, sphere, range);
   const { tMin, tMax } = range;
   const r = sphere.radius;
-  const dt = s.discTextbook;
+  // At extreme scales the numeric lines are the scaled problem's (tilded), which the library
+  // solved; the steps 'scale' and 'unscale' frame them.
+  const z = s.scaled;
+  const q = z ?? s;
+  const tq = z ? tilde('t') : T;
+  const [t0q, t1q] = z ? ['\\tilde{t}_0', '\\tilde{t}_1'] : ['t_0', 't_1'];
+  const dt = q.discTextbook;
   const discSign = dt > 0 ? '> 0' : dt === 0 ? '= 0' : dt < 0 ? '< 0' : '';
   const steps: Step[] = [
     {
@@ -102,11 +108,12 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
       why: 'The hit is the t whose point of the ray is on the sphere; with C at the origin, L is just O.',
       terms: ['O', 'D', 't', 'C', 'L', 'r'],
     },
+    ...(z ? [sphereScaleStep(s, z)] : []),
     {
       id: 'distribute',
       title: 'Expand the square (distribute the dot product)',
       sym: `(${L} + ${T}${D})\\cdot(${L} + ${T}${D}) = ${T}^2\\,(${D}\\cdot${D}) + 2${T}\\,(${D}\\cdot${L}) + ${L}\\cdot${L}`,
-      num: `${T}^2\\cdot${fmtp(s.a)} + 2${T}\\cdot${fmtp(s.halfB)} + ${fmt(dot(s.L, s.L))}`,
+      num: `${tq}^2\\cdot${fmtp(q.a)} + 2${tq}\\cdot${fmtp(q.halfB)} + ${fmt(dot(q.L, q.L))}`,
       why: 'Like (x + y)² = x² + 2xy + y²: the dot product distributes and is symmetric, and the scalar t comes out of each term.',
       terms: ['L', 't', 'D'],
     },
@@ -114,7 +121,7 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
       id: 'collect',
       title: 'Collect into a quadratic in t',
       sym: `${A}${T}^2 + ${B}${T} + ${Cc} = 0,\\quad ${A} = ${D}\\cdot${D},\\ ${B} = 2\\,${D}\\cdot${L},\\ ${Cc} = ${L}\\cdot${L} - ${R}^2`,
-      num: `${col('a', fmt(s.a))}\\,${T}^2 + ${col('b', fmtp(s.b))}\\,${T} + ${col('c', fmtp(s.c))} = 0`,
+      num: `${col('a', fmt(q.a))}\\,${tq}^2 + ${col('b', fmtp(q.b))}\\,${tq} + ${col('c', fmtp(q.c))} = 0`,
       why: 'Move r² to the left: a second-degree equation in t, so up to two solutions — where the line enters and leaves.',
       terms: ['a', 'b', 'c', 't'],
     },
@@ -122,13 +129,13 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
       id: 'formula',
       title: 'The quadratic formula',
       sym: `${T} = \\dfrac{-${B} \\pm \\sqrt{${DEL}}}{2${A}},\\quad ${DEL} = ${B}^2 - 4${A}${Cc}`,
-      num: `${DEL} = ${fmtp(s.b)}^2 - 4\\cdot${fmtp(s.a)}\\cdot${fmtp(s.c)} = ${col('Delta', fmt(dt))} ${discSign}`,
+      num: `${z ? tilde('Delta') : DEL} = ${fmtp(q.b)}^2 - 4\\cdot${fmtp(q.a)}\\cdot${fmtp(q.c)} = ${col('Delta', fmt(dt))} ${discSign}`,
       why:
-        (s.discSign < 0
+        s.discSign < 0
           ? 'Δ < 0: the square root is not real, so the line misses the sphere (and √ of it is NaN in code).'
           : s.discSign === 0
             ? 'Δ = 0: the two roots coincide, the ray is tangent.'
-            : 'Δ > 0: two real roots, the entry and the exit.') + scaledNote(s),
+            : 'Δ > 0: two real roots, the entry and the exit.',
       terms: ['t', 'b', 'a', 'c', 'Delta'],
       decides: s.case === 'no-real-roots',
     },
@@ -138,11 +145,12 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
       sym: `t_0 \\le t_1:\\quad q = -\\bigl(b' + \\operatorname{sign}(b')\\sqrt{\\Delta'}\\bigr),\\ t_0, t_1 = \\tfrac{q}{${A}}, \\tfrac{${Cc}}{q}`,
       num:
         s.discSign >= 0
-          ? `t_0 = ${fmt(s.t0)},\\quad t_1 = ${fmt(s.t1)}`
-          : `\\text{no real roots: } t_0, t_1 = ${fmt(s.t0)}`,
+          ? `${t0q} = ${fmt(q.t0)},\\quad ${t1q} = ${fmt(q.t1)}`
+          : `\\text{no real roots: } ${t0q}, ${t1q} = ${fmt(q.t0)}`,
       why: 'The same roots, computed so that no subtraction cancels: −b′ and √Δ′ are added with the same sign, and the other root comes from t0·t1 = c/a.',
       terms: ['a', 'c'],
     },
+    ...(z ? [sphereUnscaleStep(s, z)] : []),
     {
       id: 'choose',
       title: 'Pick the smallest root in [tMin, tMax]',
@@ -154,6 +162,7 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
     },
   ];
   const s0 = sphereSteps(ray, { center: { x: 0, y: 0, z: 0 }, radius: r }, range);
+  const z0 = s0.scaled;
   const origin: Step[] = [
     {
       id: 'origin-eq',
@@ -167,8 +176,19 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
       id: 'origin-sub',
       title: 'Substitute the ray and expand',
       sym: `(${O} + ${T}${D})\\cdot(${O} + ${T}${D}) = (${D}\\cdot${D})\\,${T}^2 + 2(${O}\\cdot${D})\\,${T} + ${O}\\cdot${O} = ${R}^2`,
-      num: `${fmt(s0.a)}\\,${T}^2 + ${fmtp(s0.b)}\\,${T} + ${fmtp(s0.c)} = 0`,
-      why: 'The dot product distributes like multiplication; moving r² across gives a quadratic in t.',
+      num: z0
+        ? `${fmt(z0.a)}\\,${tilde('t')}^2 + ${fmtp(z0.b)}\\,${tilde('t')} + ${fmtp(z0.c)} = 0,\\quad ${T} = ${pow2(z0.tExp)}\\,${tilde('t')}`
+        : `${fmt(s0.a)}\\,${T}^2 + ${fmtp(s0.b)}\\,${T} + ${fmtp(s0.c)} = 0`,
+      why:
+        'The dot product distributes like multiplication; moving r² across gives a quadratic in t.' +
+        (z0
+          ? ` Written out for the scaled problem: squaring your numbers as given would leave the range of a double, so the library first multiplies ${multiplies(
+              [
+                ['D', s0.scaleD],
+                ['O and r', s0.scaleL],
+              ],
+            )} (exact; see the steps for any centre).`
+          : ''),
       terms: ['O', 'D', 't', 'r'],
     },
     {
@@ -188,7 +208,9 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
       id: 'half-b',
       title: 'The half-b form',
       sym: `${B} = 2b',\\ b' = ${D}\\cdot${L}:\\quad ${T} = \\dfrac{-b' \\pm \\sqrt{\\Delta'}}{${A}},\\quad \\Delta' = b'^2 - ${A}${Cc} = \\tfrac{${DEL}}{4}`,
-      num: `b' = ${fmt(s.halfB)},\\quad \\Delta' = ${fmt(s.disc)}`,
+      num: z
+        ? `\\tilde{b}' = ${fmt(z.halfB)},\\quad \\tilde{\\Delta}' = ${fmt(z.disc)}`
+        : `b' = ${fmt(s.halfB)},\\quad \\Delta' = ${fmt(s.disc)}`,
       why: 'The 2s and the 4 cancel out of the formula: fewer operations, and the same roots.',
       terms: ['b', 'D', 'L', 'a', 'c', 'Delta'],
     },
@@ -196,7 +218,11 @@ export function sphereDerivation(scene: Scene): SphereDerivation {
       id: 'unit',
       title: 'a = 1 for a unit direction',
       sym: `|${D}| = 1 \\Rightarrow ${A} = 1:\\quad ${T} = -b' \\pm \\sqrt{b'^2 - ${Cc}}`,
-      num: `${A} = ${D}\\cdot${D} = ${fmt(s.a)}${s.a === 1 ? '' : ' \\ne 1'}`,
+      // Scaled, a is ã·2^(−2k_D) exactly, written so (divided back it may show 0 or ∞).
+      num:
+        z && s.scaleD !== 0
+          ? `${A} = ${D}\\cdot${D} = ${pow2(-2 * s.scaleD)}\\cdot${fmtp(z.a)} \\ne 1`
+          : `${A} = ${D}\\cdot${D} = ${fmt(s.a)}${s.a === 1 ? '' : ' \\ne 1'}`,
       why:
         s.a === 1
           ? 'Your D is a unit vector, so the division by a disappears.'
