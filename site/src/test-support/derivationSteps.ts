@@ -2,6 +2,7 @@
 // enumeration the TeX tests share. Only tests import this module, so the page never bundles it.
 import { PRESETS } from '../state/presets';
 import { DEFAULT_SCENE, type Scene } from '../state/scene';
+import { decodeScene } from '../state/url';
 import { rayDerivation } from '../derivation/ray';
 import { planeDerivation } from '../derivation/plane';
 import { transformDerivation } from '../derivation/transform';
@@ -18,8 +19,13 @@ export const DERIVATIONS = {
   geometric: geometricDerivation,
 } as const;
 
-/** The default scene, then each preset's. */
-export const SCENES: readonly Scene[] = [DEFAULT_SCENE, ...PRESETS.map((p) => p.scene)];
+// Every length near 1e-160: the library scales, and the derivations write its scaled problem.
+const TINY = decodeScene(
+  'o=-3e-160,2e-160,5e-161&d=1e-160,-5e-161,2.5e-161&p=0,-5e-161,0&n=2.5e-161,1e-160,5e-161&c=0,1e-160,5e-161&r=1e-160',
+).scene;
+
+/** The default scene, then each preset's, then one at 1e-160. */
+export const SCENES: readonly Scene[] = [DEFAULT_SCENE, ...PRESETS.map((p) => p.scene), TINY];
 
 function isStep(x: unknown): x is Step {
   return (
