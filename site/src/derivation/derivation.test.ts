@@ -4,7 +4,7 @@ import katex from 'katex';
 import { PRESETS } from '../state/presets';
 import { DEFAULT_SCENE } from '../state/scene';
 import { HIGHLIGHT_BACKGROUND, PAGE_BACKGROUND, TERM_COLOR, contrast } from './colors';
-import { fmt, plain } from './fmt';
+import { fmt, plain, pow2Plain } from './fmt';
 import { geometricDerivation } from './geometric';
 import { planeDerivation } from './plane';
 import { rayDerivation } from './ray';
@@ -105,7 +105,7 @@ describe('derivations', () => {
     expect(d.solved.discSign).toBe(1);
     expect(formula.why.startsWith('Δ > 0')).toBe(true);
     expect(d.steps.find((st) => st.id === 'scale')!.why).toContain(
-      `multiplies D by 2^${d.solved.scaleD}`,
+      `multiplies D by ${pow2Plain(d.solved.scaleD)}`,
     );
     expect(d.solved.scaleD).toBeGreaterThan(900);
     // At the default scene nothing is scaled and nothing is said.

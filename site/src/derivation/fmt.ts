@@ -65,6 +65,11 @@ const SUPERSCRIPT: Readonly<Record<string, string>> = {
   '9': '⁹',
 };
 
+/** The power of two 2^k as plain text, e.g. 2⁵³² or 2⁻¹⁰⁶² (k an integer). */
+export function pow2Plain(k: number): string {
+  return `2${[...String(Math.round(k))].map((c) => SUPERSCRIPT[c] ?? c).join('')}`;
+}
+
 /** The same number as plain text (for aria-live summaries, tables and labels), not TeX. */
 export function plain(x: number, digits: Digits = 6): string {
   return fmt(x, digits)

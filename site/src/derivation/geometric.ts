@@ -1,7 +1,7 @@
 import { add, dot, length, scale, sphereSteps, type SphereSteps } from 'rayhit';
 import type { Scene } from '../state/scene';
 import { sym } from './colors';
-import { fmt, fmtp, plain } from './fmt';
+import { fmt, fmtp, plain, pow2Plain } from './fmt';
 import { pow2, sphereScaleStep, tilde, times2 } from './scaled';
 import type { Step } from './types';
 
@@ -104,7 +104,7 @@ export function geometricDerivation(scene: Scene): GeometricDerivation {
           ? `d = ${pow2(-kL)}\\cdot${fmt(Math.sqrt(d2q))} = ${fmt(dist)} > ${R} = ${fmt(sphere.radius)}`
           : `t_{ca} = ${k}\\cdot${fmtp(tcaQ)} = ${fmt(tca)},\\quad ${T} = ${fmt(tca)} \\pm ${k}\\cdot${fmt(halfChordQ ?? NaN)} = ${fmt(tca)} \\pm ${fmt(halfChord)}`,
       why: lost
-        ? `Multiplying by 2^${z.tExp} is exact while the result is a double; here it passes the largest one (about 1.8 × 10³⁰⁸), so at your scale t rounds to ∞ although the scaled problem's numbers are finite.`
+        ? `Multiplying by ${pow2Plain(z.tExp)} is exact while the result is a double; here it passes the largest one (about 1.8 × 10³⁰⁸), so at your scale t rounds to ∞ although the scaled problem's numbers are finite.`
         : `Multiplying by a power of two only moves the exponent, so these are the scaled problem's answers at your scale, exactly${halfChord === null ? ': the line passes C farther than r, and misses' : ' (to the last bit while they stay doubles)'}.`,
       terms: ['t', 'r'],
     });

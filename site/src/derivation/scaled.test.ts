@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import katex from 'katex';
 import { PRESETS } from '../state/presets';
 import { DEFAULT_SCENE, type Scene } from '../state/scene';
-import { fmt, fmtp, fmtVec, plain } from './fmt';
+import { fmt, fmtp, fmtVec, plain, pow2Plain } from './fmt';
 import { geometricDerivation } from './geometric';
 import { planeDerivation } from './plane';
 import { pow2 } from './scaled';
@@ -68,6 +68,10 @@ function expectFiniteNonzero(steps: readonly Step[], ids: readonly string[]): vo
   }
 }
 
+it('writes a power of two in plain text with superscript digits', () => {
+  expect([pow2Plain(532), pow2Plain(-1062), pow2Plain(0)]).toEqual(['2⁵³²', '2⁻¹⁰⁶²', '2⁰']);
+});
+
 it('finds a 0 written as a value, and not the 0 an equation compares with', () => {
   expect(
     numbers('\\textcolor{#6b5b00}{0}\\,t_0^2 + 2^{532}\\cdot(-1.5 \\times 10^{-7}) = 0'),
@@ -101,7 +105,9 @@ describe('the sphere derivation at |D| ~ 1e-160', () => {
     expect(scale.num).toContain(`${pow2(s.scaleD)}\\,`);
     expect(scale.num).toContain(fmtVec(z.D));
     expect(scale.num).toContain(fmtVec(z.L));
-    expect(scale.why).toContain(`multiplies D by 2^${s.scaleD}, and L and r by 2^${s.scaleL}`);
+    expect(scale.why).toContain(
+      `multiplies D by ${pow2Plain(s.scaleD)}, and L and r by ${pow2Plain(s.scaleL)}`,
+    );
     expect(scale.why).toContain(
       '|D| is so small that its square would fall below the smallest double',
     );
@@ -212,7 +218,9 @@ describe('the plane derivation with every vector ~ 1e-160', () => {
     ]);
     const scale = byId(p.steps, 'scale');
     expect(scale.num).toContain(fmtVec(z.n));
-    expect(scale.why).toContain(`multiplies n by 2^${z.scaleN}, and D and P₀ − O by 2^${z.scaleW}`);
+    expect(scale.why).toContain(
+      `multiplies n by ${pow2Plain(z.scaleN)}, and D and P₀ − O by ${pow2Plain(z.scaleW)}`,
+    );
   });
 
   it('writes the library’s scaled dot products, none of them 0, and your t from their quotient', () => {

@@ -4,7 +4,7 @@
 // and a line that carries the answer back to the reader's numbers.
 import type { PlaneScaled, PlaneSteps, SphereScaled, SphereSteps } from 'rayhit';
 import { TERM_TEX, col, sym, type Term } from './colors';
-import { fmt, fmtp, fmtVec, plain } from './fmt';
+import { fmt, fmtp, fmtVec, plain, pow2Plain } from './fmt';
 import type { Step } from './types';
 
 /** The scaled problem's symbol for a term: the term's own symbol with a tilde, in its colour. */
@@ -41,16 +41,16 @@ function tooFar(names: readonly [string, number][], what: readonly [string, stri
   return said.length > 0 ? ` (${said.join('; ')})` : '';
 }
 
-/** "D by 2^532, and L and r by 2^-1", leaving out what the library did not scale. */
+/** "D by 2⁵³², and L and r by 2⁻¹", leaving out what the library did not scale. */
 export function multiplies(parts: readonly [string, number][]): string {
   return parts
     .filter(([, k]) => k !== 0)
-    .map(([what, k]) => `${what} by 2^${k}`)
+    .map(([what, k]) => `${what} by ${pow2Plain(k)}`)
     .join(', and ');
 }
 
 const EXACT =
-  'A power of two only moves the exponent, so nothing is rounded: every sign, every zero test and every root is kept, and the lines below are written with the numbers of this scaled problem, as the library computed them.';
+  'A power of two only moves the exponent, so nothing is rounded and every sign, zero and root is kept; the lines below are this scaled problem, with the library’s own numbers.';
 
 /** The first step of a scaled sphere derivation: what was multiplied by which power of two. */
 export function sphereScaleStep(s: SphereSteps, z: SphereScaled): Step {
@@ -90,10 +90,10 @@ export function sphereUnscaleStep(s: SphereSteps, z: SphereScaled): Step {
       ? `t_0 = ${k}\\cdot${fmtp(z.t0)} = ${fmt(s.t0)},\\quad t_1 = ${k}\\cdot${fmtp(z.t1)} = ${fmt(s.t1)}`
       : `${tilde('Delta')} < 0:\\ \\text{no root to carry back}`,
     why: !real
-      ? `With no real root there is nothing to carry back: Δ is Δ̃ times 2^${-2 * (s.scaleD + s.scaleL)}, a positive number, so it has the same sign.`
+      ? `With no real root there is nothing to carry back: Δ is Δ̃ times ${pow2Plain(-2 * (s.scaleD + s.scaleL))}, a positive number, so it has the same sign.`
       : lost
-        ? `Multiplying by 2^${z.tExp} is exact while the result is a double; here it is past the largest one (about 1.8 × 10³⁰⁸), so your t rounds to ∞ although the scaled roots are finite.`
-        : `Multiplying by 2^${z.tExp} only moves the exponent: these are the library's own t0 and t1 for your numbers, bit for bit.`,
+        ? `Multiplying by ${pow2Plain(z.tExp)} is exact while the result is a double; here it is past the largest one (about 1.8 × 10³⁰⁸), so your t rounds to ∞ although the scaled roots are finite.`
+        : `Multiplying by ${pow2Plain(z.tExp)} only moves the exponent: these are the library's own t0 and t1 for your numbers, bit for bit.`,
     terms: ['t'],
   };
 }
@@ -119,7 +119,7 @@ export function planeScaleStep(z: PlaneScaled): Step {
         ['n', z.scaleN],
         ['D and P₀ − O', z.scaleW],
       ],
-    )}. Both dot products are then your own times the same 2^${z.scaleN + z.scaleW}. ${EXACT}`,
+    )}. Both dot products are then your own times the same ${pow2Plain(z.scaleN + z.scaleW)}. ${EXACT}`,
     terms: ['n', 'D', 'P0', 'O'],
   };
 }
@@ -133,7 +133,7 @@ export function planeUnscaleStep(s: PlaneSteps, z: PlaneScaled): Step {
     title: 'Back to your numbers: the powers of two cancel',
     sym: `${T} = \\dfrac{2^{k_n + k_W}\\,(${P0} - ${O})\\cdot${N}}{2^{k_n + k_W}\\,${D}\\cdot${N}} = \\dfrac{(${P0} - ${O})\\cdot${N}}{${D}\\cdot${N}}`,
     num: `(${P0} - ${O})\\cdot${N} = ${pow2(-k)}\\cdot${fmtp(z.numer)},\\quad ${D}\\cdot${N} = ${pow2(-k)}\\cdot${fmtp(z.denom)},\\quad ${T} = ${fmt(z.tRaw)}`,
-    why: `Your two dot products are the scaled ones times 2^${-k}, so their quotient is the same t, exactly; divided back to your scale they come out as ${plain(s.numer)} and ${plain(s.denom)}.`,
+    why: `Your two dot products are the scaled ones times ${pow2Plain(-k)}, so their quotient is the same t, exactly; divided back to your scale they come out as ${plain(s.numer)} and ${plain(s.denom)}.`,
     terms: ['P0', 'O', 'n', 'D', 't'],
   };
 }
