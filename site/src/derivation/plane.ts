@@ -147,7 +147,7 @@ export function planeDerivation(scene: Scene): PlaneDerivation {
       why: 'Every point of the ray is O + tD; we want the t whose point lies on the plane.',
       terms: ['O', 'D', 't', 'P0', 'n'],
     },
-    ...(z ? [planeScaleStep(z)] : []),
+    ...(z ? [planeScaleStep(s, z)] : []),
     {
       id: 'distribute',
       title: 'Distribute the dot product, take t out',

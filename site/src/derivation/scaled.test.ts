@@ -108,8 +108,9 @@ describe('the sphere derivation at |D| ~ 1e-160', () => {
     expect(scale.why).toContain(
       `multiplies D by ${pow2Plain(s.scaleD)}, and L and r by ${pow2Plain(s.scaleL)}`,
     );
+    // What the reader's a and Δ′ would have been: the values this derivation avoids.
     expect(scale.why).toContain(
-      '|D| is so small that its square would fall below the smallest double',
+      'yours do not: written out at your scale, a = D·D would come out as 0 and Δ′ as 0.',
     );
     expect(scale.why).toContain('every sign');
   });

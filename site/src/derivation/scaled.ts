@@ -24,21 +24,23 @@ export function times2(x: number, k: number): number {
 }
 
 /**
- * Which numbers could not be multiplied as given, in words: those scaled by 2^±100 or more, far
- * past the range the library computes unscaled ('' when every scaling was mild).
+ * What the reader's own values would have come out as, for those the scaling saved: 0, a
+ * subnormal with digits lost, or ∞ where the library's scaled value is a finite nonzero number.
  */
-function tooFar(names: readonly [string, number][], what: readonly [string, string]): string {
-  const side = (small: boolean): string | null => {
-    const n = names.filter(([, k]) => (small ? k >= 100 : k <= -100)).map(([name]) => name);
-    if (n.length === 0) return null;
-    const many = n.length > 1 || n[0]!.includes(' and ');
-    const [are, their] = many ? ['are', what[1]] : ['is', what[0]];
-    return small
-      ? `${n.join(', ')} ${are} so small that ${their} would fall below the smallest double`
-      : `${n.join(', ')} ${are} so large that ${their} would pass the largest double`;
-  };
-  const said = [side(true), side(false)].filter((x) => x !== null);
-  return said.length > 0 ? ` (${said.join('; ')})` : '';
+function lostAtYourScale(items: readonly [string, number, number][]): string {
+  const said = items
+    .filter(
+      ([, yours, scaled]) =>
+        Number.isFinite(scaled) &&
+        scaled !== 0 &&
+        (!Number.isFinite(yours) || Math.abs(yours) < 2 ** -1022),
+    )
+    .map(
+      ([what, yours], i) =>
+        `${what} ${i === 0 ? 'would come out as' : 'as'} ${plain(yours)}${yours !== 0 && Number.isFinite(yours) ? ' (digits lost)' : ''}`,
+    );
+  const list = said.length > 1 ? `${said.slice(0, -1).join(', ')} and ${said.at(-1)}` : said[0];
+  return list ? `: written out at your scale, ${list}` : '';
 }
 
 /** "D by 2⁵³², and L and r by 2⁻¹", leaving out what the library did not scale. */
@@ -55,19 +57,18 @@ const EXACT =
 /** The first step of a scaled sphere derivation: what was multiplied by which power of two. */
 export function sphereScaleStep(s: SphereSteps, z: SphereScaled): Step {
   const [D, L, R, T] = [sym('D'), sym('L'), sym('r'), sym('t')];
-  const why = tooFar(
-    [
-      ['|D|', s.scaleD],
-      ['|L| and r', s.scaleL],
-    ],
-    ['its square', 'their squares'],
-  );
+  const lost = lostAtYourScale([
+    ['a = D·D', s.a, z.a],
+    ['b′', s.halfB, z.halfB],
+    ['c', s.c, z.c],
+    ['Δ′', s.disc, z.disc],
+  ]);
   return {
     id: 'scale',
     title: 'Scale first, by exact powers of two',
     sym: `${tilde('D')} = 2^{k_D}${D},\\ ${tilde('L')} = 2^{k_L}${L},\\ ${tilde('r')} = 2^{k_L}${R}:\\quad |${tilde('L')} + ${tilde('t')}${tilde('D')}|^2 = ${tilde('r')}^2,\\ ${T} = 2^{k_D - k_L}\\,${tilde('t')}`,
     num: `${tilde('D')} = ${pow2(s.scaleD)}\\,${D} = ${fmtVec(z.D)},\\quad ${tilde('L')} = ${pow2(s.scaleL)}\\,${L} = ${fmtVec(z.L)},\\quad ${tilde('r')} = ${fmt(z.r)}`,
-    why: `Squaring your numbers as given would leave the range of a double${why}, so the library first multiplies ${multiplies(
+    why: `The library computes with your numbers as given only while their squares stay far enough inside the range of a double that a product of two of them, like a·c, is still accurate; yours do not${lost}. So it first multiplies ${multiplies(
       [
         ['D', s.scaleD],
         ['L and r', s.scaleL],
@@ -99,22 +100,19 @@ export function sphereUnscaleStep(s: SphereSteps, z: SphereScaled): Step {
 }
 
 /** The first step of a scaled plane derivation. */
-export function planeScaleStep(z: PlaneScaled): Step {
+export function planeScaleStep(s: PlaneSteps, z: PlaneScaled): Step {
   const [D, N, O, P0] = [sym('D'), sym('n'), sym('O'), sym('P0')];
   const W = '\\tilde{\\mathbf{W}}';
-  const why = tooFar(
-    [
-      ['n', z.scaleN],
-      ['D and P₀ − O', z.scaleW],
-    ],
-    ['its products', 'their products'],
-  );
+  const lost = lostAtYourScale([
+    ['n·D', s.denom, z.denom],
+    ['n·(P₀ − O)', s.numer, z.numer],
+  ]);
   return {
     id: 'scale',
     title: 'Scale first, by exact powers of two',
     sym: `${tilde('n')} = 2^{k_n}${N},\\ ${tilde('D')} = 2^{k_W}${D},\\ ${W} = 2^{k_W}(${P0} - ${O}):\\quad ${W}\\cdot${tilde('n')} = 2^{k_n + k_W}\\,(${P0} - ${O})\\cdot${N},\\ ${tilde('D')}\\cdot${tilde('n')} = 2^{k_n + k_W}\\,${D}\\cdot${N}`,
     num: `${tilde('n')} = ${pow2(z.scaleN)}\\,${N} = ${fmtVec(z.n)},\\quad ${tilde('D')} = ${pow2(z.scaleW)}\\,${D} = ${fmtVec(z.D)},\\quad ${W} = ${fmtVec(z.W)}`,
-    why: `Multiplying your numbers as given would leave the range of a double${why}, so the library first multiplies ${multiplies(
+    why: `The library multiplies your vectors as given only while their squared lengths stay far enough inside the range of a double that every product of two components is still accurate; yours do not${lost}. So it first multiplies ${multiplies(
       [
         ['n', z.scaleN],
         ['D and P₀ − O', z.scaleW],
