@@ -6,6 +6,7 @@ import type { GeometricDerivation } from './geometric';
 import type { PlaneDerivation } from './plane';
 import type { SphereDerivation } from './sphere';
 import { base } from './views';
+import { times2 } from './scaled';
 
 function hitMarker(r: Intersection, label: string): Marker[] {
   return r.hit ? [{ t: r.t, point: r.point, label, kind: 'hit', normal: r.normal }] : [];
@@ -58,5 +59,52 @@ export function geometricView(
     ...sphereView(scene, d),
     kind: 'geometric',
     geometric: { tca: g.tca, closest: g.closest, halfChord: g.halfChord },
+  };
+}
+
+/** What the f(t) plot draws: the library's a, b, c and roots, or, scaled, its ã, b̃, c̃ and t̃. */
+export interface FtPlotInput {
+  a: number;
+  b: number;
+  c: number;
+  roots: number[];
+  tMin: number;
+  tMax: number;
+  chosen: number | null;
+  /** Set for the scaled problem: t = 2^scaledBy·t̃, and every t above is a t̃. */
+  scaledBy?: number;
+}
+
+/**
+ * The f(t) plot's input. When the library scaled, a, b and c at your scale are 0 or ∞ as doubles
+ * and the curve would be meaningless: the plot is of f̃(t̃), which has the same roots (t̃ = 2^−k·t)
+ * and the same sign everywhere (f(t) = f̃(t̃)/2^(2·scaleL)).
+ */
+export function ftPlotOf(scene: Scene, d: SphereDerivation): FtPlotInput {
+  const s = d.solved;
+  const z = s.scaled;
+  const chosenRoot = (t0: number, t1: number): number | null =>
+    !s.result.hit ? null : s.chosen === 't0' ? t0 : s.chosen === 't1' ? t1 : null;
+  const { tMin, tMax } = scene.range;
+  if (z === null) {
+    return {
+      a: s.a,
+      b: s.b,
+      c: s.c,
+      roots: s.valid && s.disc >= 0 ? [s.t0, s.t1] : [],
+      tMin,
+      tMax,
+      chosen: s.result.hit ? s.result.t : null,
+    };
+  }
+  return {
+    a: z.a,
+    b: z.b,
+    c: z.c,
+    roots: z.disc >= 0 ? [z.t0, z.t1] : [],
+    tMin: times2(tMin, -z.tExp),
+    tMax: times2(tMax, -z.tExp),
+    chosen: chosenRoot(z.t0, z.t1),
+    scaledBy: z.tExp,
   };
 }

@@ -6,7 +6,9 @@ import { planeDerivation } from './plane';
 import { rayDerivation } from './ray';
 import { sphereDerivation } from './sphere';
 import { transformDerivation } from './transform';
-import { geometricView, planeView, sphereView } from './shapeViews';
+import { ftPlotOf, geometricView, planeView, sphereView } from './shapeViews';
+import { times2 } from './scaled';
+import { decodeScene } from '../state/url';
 import { marksOf, rayView } from './views';
 import { transformView } from './transformView';
 
@@ -73,5 +75,48 @@ describe('view models', () => {
       label: 't = 1.5',
       kind: 'probe',
     });
+  });
+});
+
+describe('the f(t) plot input', () => {
+  const tiny = decodeScene(
+    'o=-3e-160,2e-160,5e-161&d=1e-160,-5e-161,2.5e-161&c=0,1e-160,5e-161&r=1e-160',
+  ).scene;
+
+  it('is the library a, b, c, roots and hit t for an ordinary scene', () => {
+    const d = sphereDerivation(DEFAULT_SCENE);
+    const p = ftPlotOf(DEFAULT_SCENE, d);
+    expect(p).toEqual({
+      a: d.solved.a,
+      b: d.solved.b,
+      c: d.solved.c,
+      roots: [d.solved.t0, d.solved.t1],
+      tMin: 0,
+      tMax: Infinity,
+      chosen: 2,
+    });
+  });
+
+  it('has no roots and no chosen root on a miss', () => {
+    const miss = scene('sphere-miss');
+    const p = ftPlotOf(miss, sphereDerivation(miss));
+    expect(p.roots).toEqual([]);
+    expect(p.chosen).toBeNull();
+  });
+
+  it('is the scaled problem at 1e-160, whose roots map back to the library t exactly', () => {
+    const d = sphereDerivation(tiny);
+    const s = d.solved;
+    expect(s.scaled).not.toBeNull();
+    // at your scale the coefficients are 0 as doubles; the plot must not use them
+    expect(s.a).toBe(0);
+    const p = ftPlotOf(tiny, d);
+    const k = p.scaledBy!;
+    expect(k).toBe(s.scaled!.tExp);
+    for (const x of [p.a, p.b, p.c]) expect(Number.isFinite(x) && x !== 0).toBe(true);
+    expect(p.roots.map((t) => times2(t, k))).toEqual([s.t0, s.t1]);
+    expect(s.result.hit).toBe(true);
+    expect(times2(p.chosen!, k)).toBe(s.result.hit ? s.result.t : NaN);
+    expect([p.tMin, p.tMax]).toEqual([0, Infinity]);
   });
 });

@@ -12,7 +12,7 @@
   import Tex from '../components/Tex.svelte';
   import { sphereDerivation } from '../derivation/sphere';
   import { marksOf } from '../derivation/views';
-  import { sphereView } from '../derivation/shapeViews';
+  import { ftPlotOf, sphereView } from '../derivation/shapeViews';
   import { sym } from '../derivation/colors';
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
@@ -22,8 +22,7 @@
   const model = $derived(sphereView(view.scene, d));
   const s = $derived(d.solved);
   const hit = $derived(s.result.hit);
-  const roots = $derived(s.valid && s.disc >= 0 ? [s.t0, s.t1] : []);
-  const chosenT = $derived(s.result.hit ? s.result.t : null);
+  const plot = $derived(ftPlotOf(view.scene, d));
 </script>
 
 <section id="sphere" class="section" {@attach view.track} aria-labelledby="sphere-title">
@@ -46,15 +45,17 @@
       <h3 class="sub">Any centre</h3>
       <Steps steps={d.steps} caseLabel={s.case} />
       <h3 class="sub">f(t) = a t² + b t + c on the ray's t axis</h3>
-      <FtPlot
-        a={s.a}
-        b={s.b}
-        c={s.c}
-        {roots}
-        tMin={view.scene.range.tMin}
-        tMax={view.scene.range.tMax}
-        chosen={chosenT}
-      />
+      <FtPlot {...plot} />
+      {#if plot.scaledBy !== undefined}
+        <div class="prose">
+          <p>
+            At your scale, squaring these numbers would overflow, underflow or lose digits, so this
+            is the scaled problem the library solved: the same curve and roots, with t = 2<sup>
+              {plot.scaledBy}
+            </sup>·t̃.
+          </p>
+        </div>
+      {/if}
       <TLine
         tMin={view.scene.range.tMin}
         tMax={view.scene.range.tMax}

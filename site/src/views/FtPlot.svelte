@@ -1,7 +1,9 @@
 <script lang="ts">
   // f(t) = a t² + b t + c as an SVG plot: the roots marked and labelled on the t axis, the
   // [tMin, tMax] window shaded, the chosen root emphasised. a, b, c and the roots come in as
-  // props (computed by the library); evaluating the curve here is only drawing it.
+  // props (computed by the library); evaluating the curve here is only drawing it. At extreme
+  // scales it plots the scaled problem the library solved, f̃(t̃) with t = 2^scaledBy·t̃ (every
+  // t-like prop then in t̃): at your scale a, b and c are 0 or ∞ as doubles.
   import { paletteVars } from './palette';
   import { formatDistinct, formatNum, formatTicks, niceStep, niceTicks } from './format';
   import { ftDomain, ftSamples, ftShape, ftYRange } from './ftScale';
@@ -17,6 +19,8 @@
     tMax: number;
     chosen: number | null;
     tProbe?: number;
+    /** Set when the plot is of the scaled problem: t = 2^scaledBy·t̃. */
+    scaledBy?: number;
   } = $props();
   // Off screen the plot keeps its last input until the after-paint catch-up (held.svelte.ts).
   const held = new Held(() => ({ ...props }));
@@ -28,6 +32,10 @@
   const tMax = $derived(held.value.tMax);
   const chosen = $derived(held.value.chosen);
   const tProbe = $derived(held.value.tProbe);
+  const scaledBy = $derived(held.value.scaledBy);
+  /** The plotted variable's name: t, or t̃ for the scaled problem. */
+  const tv = $derived(scaledBy === undefined ? 't' : 't̃');
+  const fv = $derived(scaledBy === undefined ? 'f(t)' : 'f̃(t̃)');
 
   const uid = $props.id();
   const H = 240;
@@ -108,10 +116,11 @@
     const r0 = finiteRoots[0] as number;
     const r1 = finiteRoots[1] ?? r0;
     const [l0, l1] = formatDistinct([r0, r1]);
-    if (r0 === r1) return [{ t: r0, text: `t₀ = t₁ = ${l0}`, chosen: chosen === r0, side: 0 }];
+    if (r0 === r1)
+      return [{ t: r0, text: `${tv}₀ = ${tv}₁ = ${l0}`, chosen: chosen === r0, side: 0 }];
     return [
-      { t: r0, text: `t₀ = ${l0}`, chosen: chosen === r0, side: -1 },
-      { t: r1, text: `t₁ = ${l1}`, chosen: chosen === r1, side: 1 },
+      { t: r0, text: `${tv}₀ = ${l0}`, chosen: chosen === r0, side: -1 },
+      { t: r1, text: `${tv}₁ = ${l1}`, chosen: chosen === r1, side: 1 },
     ];
   });
 
@@ -153,11 +162,14 @@
   const probe = $derived.by(() => {
     if (tProbe === undefined || !inDom(tProbe)) return null;
     const g = ftShape(a, b, c, finiteRoots, dom)(tProbe);
-    return { x: xs(tProbe), y: ys(g), text: `probe t = ${formatNum(tProbe, 4)}` };
+    return { x: xs(tProbe), y: ys(g), text: `probe ${tv} = ${formatNum(tProbe, 4)}` };
   });
 
   const description = $derived.by(() => {
-    const coef = `f(t) = a t² + b t + c with a = ${formatNum(a, 6)}, b = ${formatNum(b, 6)}, c = ${formatNum(c, 6)}`;
+    const coef =
+      scaledBy === undefined
+        ? `f(t) = a t² + b t + c with a = ${formatNum(a, 6)}, b = ${formatNum(b, 6)}, c = ${formatNum(c, 6)}`
+        : `the scaled problem f̃(t̃) = ã t̃² + b̃ t̃ + c̃, where t = 2^${scaledBy}·t̃, with ã = ${formatNum(a, 6)}, b̃ = ${formatNum(b, 6)}, c̃ = ${formatNum(c, 6)}`;
     const rs =
       rootLabels.length === 0
         ? 'no real roots: the curve stays above the t axis'
@@ -166,7 +178,7 @@
     const ch =
       chosen === null
         ? 'no root is in the window'
-        : `the chosen root is t = ${formatNum(chosen, 6)}`;
+        : `the chosen root is ${tv} = ${formatNum(chosen, 6)}`;
     return `Plot of ${coef}; ${rs}; ${w}; ${ch}.`;
   });
 </script>
@@ -197,8 +209,8 @@
         <line class="zero" x1={x0} x2={x1} y1={zeroY} y2={zeroY} />
         <text class="small" x={x0 - 6} y={zeroY + 4} text-anchor="end">0</text>
       {/if}
-      <text class="axis-name" x={x0 - 6} y={y0 + 10} text-anchor="end">f(t)</text>
-      <text class="axis-name" x={x1 + 5} y={y1 + 18}>t</text>
+      <text class="axis-name" x={x0 - 6} y={y0 + 10} text-anchor="end">{fv}</text>
+      <text class="axis-name" x={x1 + 5} y={y1 + 18}>{tv}</text>
       {#each ticks as tk, i (i)}
         <line class="tick" x1={xs(tk.t)} x2={xs(tk.t)} {y1} y2={y1 + 5} />
         {@const at = placeLabel(xs(tk.t), tk.text, 0)}
