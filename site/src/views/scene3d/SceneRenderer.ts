@@ -107,6 +107,15 @@ const MAX_TICKS = 12;
 const MAX_HANDLES = 8;
 /** A tick bar's thickness (px at the orbit target), as the tubes'. */
 const TICK_PX = 1.6;
+/**
+ * On a CPU renderer, the resolution of the frames drawn while input streams in (a drag, a held
+ * key): 0.6 of it is a third of the pixels, and the draw competes for the same cores as the
+ * page's own work, so each input's frame is shown sooner (radius-field arrow keys back to back,
+ * 250 presses a side, paired A/B on SwiftShader: Event Timing mean 61 → 49 ms, p98 104 → 80 ms;
+ * a 3D handle's keys 46 → 43 ms). SETTLE_MS after the last change the view is drawn sharp again.
+ */
+const INTERACTIVE_SCALE = 0.6;
+const SETTLE_MS = 150;
 
 export class SceneRenderer {
   readonly renderer: WebGLRenderer;
@@ -168,6 +177,14 @@ export class SceneRenderer {
   private height = 1;
   private pending = 0;
   private lost = false;
+  /** Drawing WebGL on the CPU (software.ts): frames during input are drawn at lower resolution. */
+  private readonly software: boolean;
+  private dpr = 1;
+  /** The drawing buffer's resolution as a fraction of full, now and for the next frame. */
+  private scale = 1;
+  private nextScale = 1;
+  private settleTimer: ReturnType<typeof setTimeout> | undefined;
+  private drawn = false;
   /** Meshes whose size is a fixed number of pixels, rescaled on every render. */
   private screenSized: Array<{ obj: Object3D; px: number }> = [];
   /** Tubes whose thickness is a fixed number of pixels at the orbit target. */
@@ -190,6 +207,7 @@ export class SceneRenderer {
     // for the sphere view, and the page's commit waits for it on every input): software WebGL
     // gets aliased edges, every GPU keeps 4× MSAA.
     const software = softwareWebGL(canvas.ownerDocument);
+    this.software = software;
     const antialias = !software;
     this.geo = sceneGeometry(software);
     const context = canvas.getContext('webgl2', {
@@ -313,11 +331,11 @@ export class SceneRenderer {
   setSize(width: number, height: number, dpr: number): void {
     this.width = Math.max(1, Math.round(width));
     this.height = Math.max(1, Math.round(height));
-    this.renderer.setPixelRatio(Math.min(2, Math.max(1, dpr)));
-    this.renderer.setSize(this.width, this.height, false);
+    this.dpr = Math.min(2, Math.max(1, dpr));
+    this.applySize();
     this.camera.aspect = this.width / this.height;
     if (this.framed && !this.userMoved) this.frame(this.framed);
-    this.requestRender();
+    this.requestRender(false);
   }
 
   /** Rebuilds the meshes for a new model; reframes the camera when the scene's size changed a lot. */
@@ -376,7 +394,20 @@ export class SceneRenderer {
     this.viewBounds = toViewBounds(this.bounds, f);
   }
 
-  requestRender(): void {
+  /**
+   * Draws in the next frame. `interactive`: the frame shows a change the reader is making (a
+   * scene edit, a drag, an orbit, a hover), drawn at lower resolution on a CPU renderer until
+   * changes pause; a resize or a restored context draws at full resolution at once.
+   */
+  requestRender(interactive = true): void {
+    if (this.software && interactive && this.drawn) {
+      this.nextScale = INTERACTIVE_SCALE;
+      clearTimeout(this.settleTimer);
+      this.settleTimer = setTimeout(() => {
+        this.settleTimer = undefined;
+        if (this.scale !== 1 || this.nextScale !== 1) this.requestRender(false);
+      }, SETTLE_MS);
+    } else if (!interactive) this.nextScale = 1;
     if (this.pending || this.lost) return;
     this.pending = requestAnimationFrame(() => {
       this.pending = 0;
@@ -387,6 +418,11 @@ export class SceneRenderer {
   /** Renders now (used by requestRender's frame, and by tests wanting a synchronous frame). */
   render(): void {
     if (this.lost || !this.view) return;
+    if (this.scale !== this.nextScale) {
+      this.scale = this.nextScale;
+      this.applySize();
+    }
+    this.drawn = true;
     const target = this.target;
     const d = this.camera.position.distanceTo(target);
     const { near, far } = clipPlanes(d, this.viewBounds.radius);
@@ -417,6 +453,12 @@ export class SceneRenderer {
     const labels = [...this.handleLabels, ...this.labels].sort((p, q) => rank[p.cls] - rank[q.cls]);
     this.onRender({ labels, labelPoints: labels.map((l) => this.project(l.anchor)) });
     this.loadControls();
+  }
+
+  /** Sizes the drawing buffer: the CSS size × the device pixel ratio × the current scale. */
+  private applySize(): void {
+    this.renderer.setPixelRatio(this.dpr * this.scale);
+    this.renderer.setSize(this.width, this.height, false);
   }
 
   /**
@@ -476,6 +518,7 @@ export class SceneRenderer {
 
   dispose(): void {
     cancelAnimationFrame(this.pending);
+    clearTimeout(this.settleTimer);
     this.disposed = true;
     this.controls?.dispose();
     this.content.clear();
