@@ -3,6 +3,7 @@
   import { SectionScene } from '../components/sectionScene.svelte';
   import NumberField from '../components/NumberField.svelte';
   import PresetButtons from '../components/PresetButtons.svelte';
+  import Summary from '../components/Summary.svelte';
   import { precisionTable, VARIANT_LABEL, CORRECT_ULPS } from '../derivation/precision';
   // The exact BigInt oracle, only needed here: this section loads after the first screen, so it
   // comes in the same chunk and the table is complete when it first shows.
@@ -11,7 +12,6 @@
   import { precisionScene } from '../state/precision';
   import { NUM_SPECS } from '../state/scene';
   import { store } from '../state/store.svelte';
-  import { ui } from '../state/ui.svelte';
 
   const view = new SectionScene();
 
@@ -74,7 +74,7 @@
     />
   </div>
   <PresetButtons section="precision" />
-  <p class="summary" aria-live={ui.active === 'precision' ? 'polite' : 'off'}>{summary}</p>
+  <Summary section="precision" text={summary} />
   <p class="caption" id="precision-caption">
     Your ray and a sphere of radius {plain(view.scene.sphere.radius)} at {plain(
       view.scene.precision.distance,
