@@ -9,19 +9,9 @@
   import { ftDomain, ftSamples, ftShape, ftYRange } from './ftScale';
   import { lerp, unlerp } from './scale';
   import { Held } from '../components/held.svelte';
+  import type { FtPlotInput } from '../derivation/shapeViews';
 
-  const props: {
-    a: number;
-    b: number;
-    c: number;
-    roots: number[];
-    tMin: number;
-    tMax: number;
-    chosen: number | null;
-    tProbe?: number;
-    /** Set when the plot is of the scaled problem: t = 2^scaledBy·t̃. */
-    scaledBy?: number;
-  } = $props();
+  const props: FtPlotInput & { tProbe?: number } = $props();
   // Off screen the plot keeps its last input until the after-paint catch-up (held.svelte.ts).
   const held = new Held(() => ({ ...props }));
   const a = $derived(held.value.a);
