@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import katex from 'katex';
+import { renderStrict } from '../test-support/katexStrict';
 import { PRESETS } from '../state/presets';
 import { DEFAULT_SCENE } from '../state/scene';
 import { HIGHLIGHT_BACKGROUND, PAGE_BACKGROUND, TERM_COLOR, contrast } from './colors';
@@ -14,15 +14,6 @@ import type { Step } from './types';
 
 const seed = Number(process.env.FC_SEED ?? Date.now() % 2 ** 31);
 const SAFE = /^-?(\d+(\.\d+)?( \\times 10\^\{-?\d+\})?|\\infty|\\mathrm\{NaN\})$/;
-
-function render(tex: string): void {
-  katex.renderToString(tex, {
-    trust: false,
-    strict: 'error',
-    throwOnError: true,
-    displayMode: true,
-  });
-}
 
 describe('fmt', () => {
   it('formats the awkward values as TeX', () => {
@@ -53,7 +44,7 @@ describe('fmt', () => {
         (x, d) => {
           const s = fmt(x, d);
           expect(s).toMatch(SAFE);
-          render(s);
+          renderStrict(s);
         },
       ),
       { seed, numRuns: 2000 },
@@ -120,8 +111,8 @@ describe('derivations', () => {
       const steps = allSteps(preset.scene);
       expect(steps.length).toBeGreaterThan(20);
       for (const step of steps) {
-        expect(() => render(step.sym), `${step.id} sym`).not.toThrow();
-        expect(() => render(step.num), `${step.id} num`).not.toThrow();
+        expect(() => renderStrict(step.sym), `${step.id} sym`).not.toThrow();
+        expect(() => renderStrict(step.num), `${step.id} num`).not.toThrow();
         expect(step.why.length).toBeGreaterThan(10);
       }
     });

@@ -2,7 +2,7 @@
 // numbers in those lines are the library's own, finite and nonzero where the reader's divided
 // back would be 0 or ∞, framed by a line that says what was scaled and one that carries t back.
 import { describe, expect, it } from 'vitest';
-import katex from 'katex';
+import { renderStrict } from '../test-support/katexStrict';
 import { PRESETS } from '../state/presets';
 import { DEFAULT_SCENE, type Scene } from '../state/scene';
 import { fmt, fmtp, fmtVec, plain, pow2Plain } from './fmt';
@@ -46,15 +46,6 @@ function byId(steps: readonly Step[], id: string): Step {
   const s = steps.find((x) => x.id === id);
   if (!s) throw new Error(`no step ${id} in ${steps.map((x) => x.id).join(', ')}`);
   return s;
-}
-
-function render(tex: string): void {
-  katex.renderToString(tex, {
-    trust: false,
-    strict: 'error',
-    throwOnError: true,
-    displayMode: true,
-  });
 }
 
 /** No ∞, no NaN and no 0 among the numbers of these lines. */
@@ -274,8 +265,8 @@ describe('scaled derivations', () => {
         ...planeDerivation(scene).steps,
       ];
       for (const step of all) {
-        expect(() => render(step.sym), `${step.id} sym`).not.toThrow();
-        expect(() => render(step.num), `${step.id} num`).not.toThrow();
+        expect(() => renderStrict(step.sym), `${step.id} sym`).not.toThrow();
+        expect(() => renderStrict(step.num), `${step.id} num`).not.toThrow();
       }
     });
   }
