@@ -14,6 +14,7 @@
   import { marksOf } from '../derivation/views';
   import { ftPlotOf, sphereView } from '../derivation/shapeViews';
   import { sym } from '../derivation/colors';
+  import { pow2Plain } from '../derivation/fmt';
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
 
@@ -50,9 +51,9 @@
         <div class="prose">
           <p>
             At your scale, squaring these numbers would overflow, underflow or lose digits, so this
-            is the scaled problem the library solved: the same curve and roots, with t = 2<sup>
-              {plot.scaledBy}
-            </sup>·t̃.
+            is the scaled problem the library solved: the same curve and roots, with t = {pow2Plain(
+              plot.scaledBy,
+            )}·t̃.
           </p>
         </div>
       {/if}
