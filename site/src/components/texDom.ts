@@ -119,16 +119,27 @@ function sameShallow(a: TexNode, b: TexNode): boolean {
   return sameExcept(a, b, 'children');
 }
 
-/** Same kind of node with the same fields, `skip` aside. */
+/**
+ * Same kind of node with the same fields, `skip` aside. Counts fields with `for…in` rather than
+ * comparing Object.keys lists: the patch compares every node of every changed formula, and those
+ * lists were a sixth of all the memory an input allocated (a heap profile), which the scavenger
+ * then had to sweep during later inputs. KaTeX's nodes are class instances with no enumerable
+ * inherited fields, so `for…in` sees exactly their own fields.
+ */
 function sameExcept(a: TexNode, b: TexNode, skip: string): boolean {
   if (a.constructor !== b.constructor) return false;
-  const ka = Object.keys(a);
-  if (ka.length !== Object.keys(b).length) return false;
-  for (const k of ka) {
-    if (k === skip) continue;
-    if (!(k in b) || !sameValue(a[k], b[k])) return false;
+  let fields = 0;
+  for (const k in a) {
+    fields++;
+    if (k !== skip && (!(k in b) || !sameValue(a[k], b[k]))) return false;
   }
-  return true;
+  return fields === countFields(b);
+}
+
+function countFields(x: object): number {
+  let n = 0;
+  for (const _ in x) n++;
+  return n;
 }
 
 function sameDeep(a: readonly TexNode[], b: readonly TexNode[]): boolean {
@@ -145,13 +156,18 @@ function sameDeep(a: readonly TexNode[], b: readonly TexNode[]): boolean {
 function sameValue(x: unknown, y: unknown): boolean {
   if (x === y) return true;
   if (typeof x !== 'object' || typeof y !== 'object' || x === null || y === null) return false;
-  if (Array.isArray(x) !== Array.isArray(y)) return false;
-  const kx = Object.keys(x);
-  const ky = Object.keys(y);
-  if (kx.length !== ky.length) return false;
+  if (Array.isArray(x) || Array.isArray(y)) {
+    if (!Array.isArray(x) || !Array.isArray(y) || x.length !== y.length) return false;
+    for (let i = 0; i < x.length; i++) if (x[i] !== y[i]) return false;
+    return true;
+  }
   const rx = x as Record<string, unknown>;
   const ry = y as Record<string, unknown>;
   // One level deep only: anything nested counts as different (rebuilt, never wrongly kept).
-  for (const k of kx) if (rx[k] !== ry[k] || !(k in ry)) return false;
-  return true;
+  let fields = 0;
+  for (const k in rx) {
+    fields++;
+    if (rx[k] !== ry[k] || !(k in ry)) return false;
+  }
+  return fields === countFields(ry);
 }
