@@ -1,5 +1,5 @@
 import { add, dot, length, scale, sphereSteps, type SphereSteps } from 'rayhit';
-import type { Scene } from '../state/scene';
+import type { SphereInput } from './sphere';
 import { sym } from './colors';
 import { fmt, fmtp, plain, pow2Plain } from './fmt';
 import { pow2, sphereScaleStep, tilde, times2 } from './scaled';
@@ -25,7 +25,7 @@ const A = sym('a');
 const DEL = sym('Delta');
 const L = sym('L');
 
-export function geometricDerivation(scene: Scene): GeometricDerivation {
+export function geometricDerivation(scene: SphereInput): GeometricDerivation {
   const { ray, sphere, range } = scene;
   const s = sphereSteps(ray, sphere, range);
   // Display quantities read off the library's a, b′ and Δ′ (no second intersection routine). At

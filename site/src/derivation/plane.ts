@@ -1,5 +1,5 @@
 import { at, planeSteps, type PlaneSteps, type ReasonName } from 'rayhit';
-import type { Scene } from '../state/scene';
+import type { SceneParts } from '../state/scene';
 import { col, sym } from './colors';
 import { fmt, fmtp, fmtVec, plain } from './fmt';
 import { planeScaleStep, planeUnscaleStep, tilde } from './scaled';
@@ -85,7 +85,9 @@ function dotTex(
   return `${fmtp(a.x)}\\cdot${fmtp(b.x)} + ${fmtp(a.y)}\\cdot${fmtp(b.y)} + ${fmtp(a.z)}\\cdot${fmtp(b.z)}`;
 }
 
-export function planeDerivation(scene: Scene): PlaneDerivation {
+export type PlaneInput = SceneParts<'ray' | 'range' | 'plane'>;
+
+export function planeDerivation(scene: PlaneInput): PlaneDerivation {
   const { ray, range, plane } = scene;
   const { origin: o, direction: d } = ray;
   const { point: p, normal: n } = plane;
@@ -214,6 +216,9 @@ export function planeSummary(s: PlaneSteps): string {
 }
 
 /** The point at the raw t (for drawing a behind/beyond marker); null when not finite. */
-export function rawPoint(scene: Scene, t: number): { x: number; y: number; z: number } | null {
+export function rawPoint(
+  scene: SceneParts<'ray'>,
+  t: number,
+): { x: number; y: number; z: number } | null {
   return Number.isFinite(t) ? at(scene.ray.origin, scene.ray.direction, t) : null;
 }

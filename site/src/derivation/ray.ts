@@ -1,5 +1,5 @@
 import { at, length } from 'rayhit';
-import type { Scene } from '../state/scene';
+import type { SceneParts } from '../state/scene';
 import { sym } from './colors';
 import { fmt, fmtp, fmtVec, plain } from './fmt';
 import type { Step } from './types';
@@ -11,7 +11,9 @@ export interface RayDerivation {
   readonly summary: string;
 }
 
-export function rayDerivation(scene: Scene): RayDerivation {
+export type RayInput = SceneParts<'ray' | 'tProbe'>;
+
+export function rayDerivation(scene: RayInput): RayDerivation {
   const { origin: o, direction: d } = scene.ray;
   const t = scene.tProbe;
   const p = at(o, d, t);

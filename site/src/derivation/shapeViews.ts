@@ -1,7 +1,9 @@
 // ViewModels of the plane, sphere and geometric sections (see views.ts for why they are apart).
 import { at, type Intersection } from 'rayhit';
 import type { Marker, ViewModel } from '../views/types';
-import type { Scene } from '../state/scene';
+import type { SceneParts } from '../state/scene';
+import type { PlaneInput } from './plane';
+import type { SphereInput } from './sphere';
 import type { GeometricDerivation } from './geometric';
 import type { PlaneDerivation } from './plane';
 import type { SphereDerivation } from './sphere';
@@ -12,7 +14,7 @@ function hitMarker(r: Intersection, label: string): Marker[] {
   return r.hit ? [{ t: r.t, point: r.point, label, kind: 'hit', normal: r.normal }] : [];
 }
 
-export function planeView(scene: Scene, d: PlaneDerivation): ViewModel {
+export function planeView(scene: PlaneInput, d: PlaneDerivation): ViewModel {
   const s = d.solved;
   const markers: Marker[] = hitMarker(s.result, 'hit');
   if (!s.result.hit && (s.case === 'behind' || s.case === 'beyond') && Number.isFinite(s.tRaw)) {
@@ -26,7 +28,7 @@ export function planeView(scene: Scene, d: PlaneDerivation): ViewModel {
   return { ...base(scene, 'plane'), plane: scene.plane, markers, caseName: s.case };
 }
 
-export function sphereView(scene: Scene, d: SphereDerivation): ViewModel {
+export function sphereView(scene: SphereInput, d: SphereDerivation): ViewModel {
   const s = d.solved;
   const markers: Marker[] = [];
   if (s.valid && s.discSign >= 0) {
@@ -51,7 +53,7 @@ export function sphereView(scene: Scene, d: SphereDerivation): ViewModel {
 }
 
 export function geometricView(
-  scene: Scene,
+  scene: SphereInput,
   g: GeometricDerivation,
   d: SphereDerivation,
 ): ViewModel {
@@ -80,7 +82,7 @@ export interface FtPlotInput {
  * and the curve would be meaningless: the plot is of f̃(t̃), which has the same roots (t̃ = 2^−k·t)
  * and the same sign everywhere (f(t) = f̃(t̃)/2^(2·scaleL)).
  */
-export function ftPlotOf(scene: Scene, d: SphereDerivation): FtPlotInput {
+export function ftPlotOf(scene: SceneParts<'range'>, d: SphereDerivation): FtPlotInput {
   const s = d.solved;
   const z = s.scaled;
   const chosenRoot = (t0: number, t1: number): number | null =>

@@ -1,5 +1,5 @@
 import { dot, sphereSteps, type ReasonName, type SphereSteps } from 'rayhit';
-import type { Scene } from '../state/scene';
+import type { SceneParts } from '../state/scene';
 import { col, sym } from './colors';
 import { multiplies, pow2, sphereScaleStep, sphereUnscaleStep, tilde } from './scaled';
 import { fmt, fmtp, fmtVec, plain } from './fmt';
@@ -77,7 +77,9 @@ function caseTex(s: SphereSteps, tMin: number, tMax: number): string {
   }
 }
 
-export function sphereDerivation(scene: Scene): SphereDerivation {
+export type SphereInput = SceneParts<'ray' | 'range' | 'sphere'>;
+
+export function sphereDerivation(scene: SphereInput): SphereDerivation {
   const { ray, range, sphere } = scene;
   const o = ray.origin;
   const s = sphereSteps(ray, sphere, range);

@@ -16,7 +16,7 @@ import {
   type Intersection,
   type Vec3,
 } from 'rayhit';
-import type { Scene } from '../state/scene';
+import type { SceneParts } from '../state/scene';
 import { angleBetweenDeg } from './angle';
 import { sym } from './colors';
 import { fmt, fmtVec, plain } from './fmt';
@@ -75,7 +75,9 @@ function compareNormals(m: readonly number[], inv: readonly number[], n: Vec3): 
   return { right, wrong, tangent, angleDeg: angleBetweenDeg(right, wrong) };
 }
 
-export function transformDerivation(scene: Scene): TransformDerivation {
+export type TransformInput = SceneParts<'ray' | 'range' | 'plane' | 'transform'>;
+
+export function transformDerivation(scene: TransformInput): TransformDerivation {
   const { ray, range, plane } = scene;
   const { translate, rotate, scale } = scene.transform;
   const m = mat4Compose(translate, rotate, scale);

@@ -2,12 +2,12 @@
 // transform module and the kernels behind it) then loads with that section, not the first screen.
 import { mat4TransformPoint } from 'rayhit';
 import type { Marker, ViewModel } from '../views/types';
-import type { Scene } from '../state/scene';
+import type { TransformInput } from './transform';
 import { UNIT_SPHERE, type TransformDerivation } from './transform';
 import { base } from './views';
 
 /** Section 3: the moved plane (in world space) and the ellipsoid (unit sphere + matrix). */
-export function transformView(scene: Scene, t: TransformDerivation): ViewModel {
+export function transformView(scene: TransformInput, t: TransformDerivation): ViewModel {
   const markers: Marker[] = [];
   const pairs = [
     [t.plane, t.planeNormals, 'plane hit'],

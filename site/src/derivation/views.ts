@@ -2,11 +2,11 @@
 // Only what the first screen (section 1) uses lives here; the plane and sphere views are in
 // shapeViews.ts, so that they load with their sections instead of before the first render.
 import type { TMark, V3, ViewModel } from '../views/types';
-import type { Scene } from '../state/scene';
+import type { SceneParts } from '../state/scene';
 import { plain } from './fmt';
 
 /** What every view model starts from: the ray and the range. */
-export function base(scene: Scene, kind: ViewModel['kind']) {
+export function base(scene: SceneParts<'ray' | 'range'>, kind: ViewModel['kind']) {
   return {
     kind,
     origin: scene.ray.origin,
@@ -16,7 +16,7 @@ export function base(scene: Scene, kind: ViewModel['kind']) {
   };
 }
 
-export function rayView(scene: Scene, probe: V3): ViewModel {
+export function rayView(scene: SceneParts<'ray' | 'range' | 'tProbe'>, probe: V3): ViewModel {
   return {
     ...base(scene, 'ray'),
     markers: [

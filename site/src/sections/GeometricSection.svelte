@@ -11,7 +11,7 @@
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
 
-  const view = new SectionScene();
+  const view = new SectionScene(['ray', 'range', 'sphere']);
   const g = $derived(geometricDerivation(view.scene));
   const sd = $derived(sphereDerivation(view.scene));
   const model = $derived(geometricView(view.scene, g, sd));

@@ -11,7 +11,7 @@
   import type { HandlePath, V3 } from '../views/types';
 
   // The image is the page's heaviest redraw: off screen it waits until the reader comes near.
-  const view = new SectionScene('near');
+  const view = new SectionScene(['ray', 'plane', 'sphere', 'transform'], 'near');
   let ellipsoid = $state(false);
   let naiveShadow = $state(false);
   let refused: string | null = $state(null);

@@ -17,7 +17,7 @@
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
 
-  const view = new SectionScene();
+  const view = new SectionScene(['ray', 'range', 'plane']);
   const d = $derived(planeDerivation(view.scene));
   const model = $derived(planeView(view.scene, d));
   const hit = $derived(d.solved.result.hit);

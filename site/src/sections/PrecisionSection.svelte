@@ -13,7 +13,7 @@
   import { NUM_SPECS } from '../state/scene';
   import { store } from '../state/store.svelte';
 
-  const view = new SectionScene();
+  const view = new SectionScene(['ray', 'sphere', 'precision']);
 
   const loadPair = () => import('../views/PrecisionPair.svelte');
 

@@ -14,7 +14,7 @@
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
 
-  const view = new SectionScene();
+  const view = new SectionScene(['ray', 'range', 'tProbe']);
   const d = $derived(rayDerivation(view.scene));
   const model = $derived(rayView(view.scene, d.probe));
   const sliderMax = $derived(Math.max(10, Math.ceil(Math.abs(store.current.tProbe))));

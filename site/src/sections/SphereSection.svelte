@@ -18,7 +18,7 @@
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
 
-  const view = new SectionScene();
+  const view = new SectionScene(['ray', 'range', 'sphere']);
   const d = $derived(sphereDerivation(view.scene));
   const model = $derived(sphereView(view.scene, d));
   const s = $derived(d.solved);

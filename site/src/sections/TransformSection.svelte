@@ -11,7 +11,7 @@
   import { store } from '../state/store.svelte';
   import { SectionScene } from '../components/sectionScene.svelte';
 
-  const view = new SectionScene();
+  const view = new SectionScene(['ray', 'range', 'plane', 'transform']);
   const d = $derived(transformDerivation(view.scene));
   const model = $derived(transformView(view.scene, d));
   const hit = $derived(d.plane.hit || d.sphere.hit);

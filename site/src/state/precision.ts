@@ -1,6 +1,6 @@
 // Section 6's scene: your ray, and a sphere of your radius pushed `distance` radii along it,
 // `offset` radii to the side (so the ray hits it off-centre, where rounding shows).
-import type { Scene, Vec } from './scene';
+import type { SceneParts, Vec } from './scene';
 
 export interface PrecisionScene {
   readonly ray: { readonly origin: Vec; readonly direction: Vec };
@@ -9,7 +9,9 @@ export interface PrecisionScene {
 }
 
 /** Builds the scene (not intersection math: only where to put the sphere); null if D = 0. */
-export function precisionScene(scene: Scene): PrecisionScene | null {
+export function precisionScene(
+  scene: SceneParts<'ray' | 'sphere' | 'precision'>,
+): PrecisionScene | null {
   const { origin: o, direction: d } = scene.ray;
   const len = Math.hypot(d.x, d.y, d.z);
   if (!(len > 0) || !Number.isFinite(len)) return null;

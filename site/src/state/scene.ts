@@ -21,6 +21,13 @@ export interface Scene {
   readonly precision: { readonly distance: number; readonly offset: number };
 }
 
+/**
+ * The parts of a scene one derivation or view reads. Updates share the parts they leave alone
+ * (applySet copies only the path it changes), so a section that derives from its parts alone
+ * skips an edit elsewhere (sectionScene.svelte.ts): a new radius leaves the plane section as it was.
+ */
+export type SceneParts<K extends keyof Scene> = Pick<Scene, K>;
+
 export type VecPath =
   | 'ray.origin'
   | 'ray.direction'
