@@ -14,7 +14,10 @@
 //   tDom = now; then a rAF callback B is registered. All rAF callbacks of the next frame run in
 //   registration order — A, the views' own render callbacks (three.js, plots), B — so B's
 //   start minus A's start is the canvas work. Work = (tDom − t0) + (tB − tA): handler start to
-//   DOM and canvas updated, without the idle wait for the frame. One event per frame.
+//   DOM and canvas updated, without the idle wait for the frame. One event per frame. (The
+//   field's new text is set just before t0, as the browser does before a typed input event.)
+//   Before measuring, the page settles (no long task for 2 s after the scroll to the sphere)
+//   and --warmup=N events of each kind run (100; their numbers are printed on their own rows).
 //   What is off screen catches up in one task after the paint (site/src/components/afterPaint.ts);
 //   it is not in that work, and is reported beside it: the 'rayhit:after-paint' User Timing
 //   measures that start after each event, summed per event (0 when there was none).
@@ -47,6 +50,7 @@ const arg = (name, fallback) => {
   return a ? Number(a.slice(name.length + 3)) : fallback;
 };
 const RUNS = arg('runs', 300);
+const WARMUP = arg('warmup', 100);
 const LOADS = arg('loads', 5);
 const JSON_OUT = process.argv.includes('--json');
 
@@ -176,9 +180,9 @@ async function loadMetrics(browser, origin) {
 }
 
 /** In-page: N synthetic events, each measured from handler start to DOM and canvas updated. */
-async function workPerInput(page, kind, runs) {
+async function workPerInput(page, kind, runs, start = 0) {
   return page.evaluate(
-    async ({ kind, runs }) => {
+    async ({ kind, runs, start }) => {
       const frame = () => new Promise((r) => requestAnimationFrame(() => r()));
       const field = document.querySelector('#sphere input[aria-label="radius r"]');
       const view = document.querySelector('#sphere .scene3d .view');
@@ -197,10 +201,12 @@ async function workPerInput(page, kind, runs) {
         let tA = 0;
         let tB = 0;
         requestAnimationFrame(() => (tA = performance.now()));
+        // The typed text is in the field before its input event, as when a reader types: the
+        // clock starts at the dispatch, where the page's handler starts.
+        if (kind === 'field') field.value = String(1 + (start + i + 1) / 1000);
         const t0 = performance.now();
         if (i >= 10) starts.push(t0);
         if (kind === 'field') {
-          field.value = String(1 + (i + 1) / 1000);
           field.dispatchEvent(new Event('input', { bubbles: true }));
         } else {
           const key = i % 2 === 0 ? 'ArrowRight' : 'ArrowUp';
@@ -235,7 +241,33 @@ async function workPerInput(page, kind, runs) {
       }
       return { samples, domSamples, afterPaint };
     },
-    { kind, runs },
+    { kind, runs, start },
+  );
+}
+
+/**
+ * Waits until the page has had no long task (≥ 50 ms) for 2 s, at most 20 s: scrolling to the
+ * sphere mounts the views near it (WebGL contexts, shader compiles) and typesets what came near.
+ */
+async function settle(page) {
+  await page.evaluate(
+    () =>
+      new Promise((resolve) => {
+        const t0 = performance.now();
+        let last = t0;
+        const po = new PerformanceObserver((l) => {
+          for (const e of l.getEntries()) last = Math.max(last, e.startTime + e.duration);
+        });
+        po.observe({ type: 'longtask' });
+        const check = () => {
+          const now = performance.now();
+          if (now - last >= 2000 || now - t0 >= 20_000) {
+            po.disconnect();
+            resolve();
+          } else setTimeout(check, 100);
+        };
+        check();
+      }),
   );
 }
 
@@ -294,7 +326,12 @@ try {
   // Select a handle for the synthetic key events (the first Tab in the view picks O).
   await page.locator('#sphere .scene3d .view').focus();
   await page.keyboard.press('Tab');
-  const field = await workPerInput(page, 'field', RUNS);
+  await settle(page);
+  // Warm-up, reported on its own rows: the first inputs after the scroll also pay for compiling
+  // the input path (each kind measured first came out 1–2 ms worse at p95 than measured second).
+  const warmField = await workPerInput(page, 'field', WARMUP);
+  const warmHandle = await workPerInput(page, 'handle', WARMUP);
+  const field = await workPerInput(page, 'field', RUNS, WARMUP + 10);
   const handle = await workPerInput(page, 'handle', RUNS);
   const et = await eventTiming(page, Math.min(RUNS, 150));
   await context.close();
@@ -323,6 +360,8 @@ try {
       '',
       null,
     );
+  const info = (name, x) =>
+    row(name, median(x.samples), quantile(x.samples, 0.95), undefined, '', null);
   const afterRow = (x) =>
     row(
       '  then, after the paint: off-screen catch-up (not in the work above)',
@@ -348,6 +387,8 @@ try {
     work('main-thread work per input: 3D handle (arrow key)', handle),
     dom(handle),
     afterRow(handle),
+    info(`  warm-up: the first ${WARMUP} radius-field inputs after the page settled`, warmField),
+    info(`  warm-up: the first ${WARMUP} handle keys after them`, warmHandle),
     etRow('Event Timing duration, all trusted key input', allEt, true),
     etRow('  radius field arrow keys', et.field, false),
     etRow('  3D handle arrow keys', et.handle, false),
