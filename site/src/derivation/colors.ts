@@ -61,6 +61,11 @@ export function sym(term: Term): string {
   return col(term, TERM_TEX[term]);
 }
 
+/** Every term's coloured symbol, for the derivations to destructure (`const { O, D } = SYM`). */
+export const SYM: Readonly<Record<Term, string>> = Object.fromEntries(
+  (Object.keys(TERM_TEX) as Term[]).map((term) => [term, sym(term)]),
+) as Record<Term, string>;
+
 /** WCAG relative luminance of #rrggbb. */
 export function luminance(hex: string): number {
   const ch = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16) / 255);

@@ -1,6 +1,6 @@
 import { add, dot, length, scale, sphereSteps, type SphereSteps } from 'rayhit';
 import type { SphereInput } from './sphere';
-import { sym } from './colors';
+import { SYM } from './colors';
 import { fmt, fmtp, plain, pow2Plain } from './fmt';
 import { pow2, sphereScaleStep, tilde, times2 } from './scaled';
 import type { Step } from './types';
@@ -16,14 +16,7 @@ export interface GeometricDerivation {
   readonly summary: string;
 }
 
-const O = sym('O');
-const D = sym('D');
-const C = sym('C');
-const T = sym('t');
-const R = sym('r');
-const A = sym('a');
-const DEL = sym('Delta');
-const L = sym('L');
+const { O, D, C, t: T, r: R, a: A, Delta: DEL, L } = SYM;
 
 export function geometricDerivation(scene: SphereInput): GeometricDerivation {
   const { ray, sphere, range } = scene;

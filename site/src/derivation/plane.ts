@@ -1,6 +1,6 @@
 import { at, planeSteps, type PlaneSteps, type ReasonName } from 'rayhit';
 import type { SceneParts } from '../state/scene';
-import { col, sym } from './colors';
+import { col, SYM } from './colors';
 import { fmt, fmtp, fmtVec, plain } from './fmt';
 import { planeScaleStep, planeUnscaleStep, tilde } from './scaled';
 import type { Step } from './types';
@@ -14,11 +14,7 @@ export interface PlaneDerivation {
   readonly summary: string;
 }
 
-const O = sym('O');
-const D = sym('D');
-const N = sym('n');
-const P0 = sym('P0');
-const T = sym('t');
+const { O, D, n: N, P0, t: T } = SYM;
 const W = '\\tilde{\\mathbf{W}}';
 
 /** Why the current case is what it is, in one sentence. */

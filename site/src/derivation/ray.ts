@@ -1,6 +1,6 @@
 import { at, length } from 'rayhit';
 import type { SceneParts } from '../state/scene';
-import { sym } from './colors';
+import { SYM } from './colors';
 import { fmt, fmtp, fmtVec, plain } from './fmt';
 import type { Step } from './types';
 
@@ -18,9 +18,7 @@ export function rayDerivation(scene: RayInput): RayDerivation {
   const t = scene.tProbe;
   const p = at(o, d, t);
   const len = length(d);
-  const O = sym('O');
-  const D = sym('D');
-  const T = sym('t');
+  const { O, D, t: T } = SYM;
   const unit = len === 1;
   const steps: Step[] = [
     {

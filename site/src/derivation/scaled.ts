@@ -3,7 +3,7 @@
 // scaled problem the library solved (tilded symbols), between a line that says what was scaled
 // and a line that carries the answer back to the reader's numbers.
 import type { PlaneScaled, PlaneSteps, SphereScaled, SphereSteps } from 'rayhit';
-import { TERM_TEX, col, sym, type Term } from './colors';
+import { SYM, TERM_TEX, col, type Term } from './colors';
 import { fmt, fmtp, fmtVec, plain, pow2Plain } from './fmt';
 import type { Step } from './types';
 
@@ -56,7 +56,7 @@ const EXACT =
 
 /** The first step of a scaled sphere derivation: what was multiplied by which power of two. */
 export function sphereScaleStep(s: SphereSteps, z: SphereScaled): Step {
-  const [D, L, R, T] = [sym('D'), sym('L'), sym('r'), sym('t')];
+  const { D, L, r: R, t: T } = SYM;
   const lost = lostAtYourScale([
     ['a = D·D', s.a, z.a],
     ['b′', s.halfB, z.halfB],
@@ -86,7 +86,7 @@ export function sphereUnscaleStep(s: SphereSteps, z: SphereScaled): Step {
   return {
     id: 'unscale',
     title: 'Back to your t',
-    sym: `${sym('t')} = 2^{k_D - k_L}\\,${tilde('t')}`,
+    sym: `${SYM.t} = 2^{k_D - k_L}\\,${tilde('t')}`,
     num: real
       ? `t_0 = ${k}\\cdot${fmtp(z.t0)} = ${fmt(s.t0)},\\quad t_1 = ${k}\\cdot${fmtp(z.t1)} = ${fmt(s.t1)}`
       : `${tilde('Delta')} < 0:\\ \\text{no root to carry back}`,
@@ -101,7 +101,7 @@ export function sphereUnscaleStep(s: SphereSteps, z: SphereScaled): Step {
 
 /** The first step of a scaled plane derivation. */
 export function planeScaleStep(s: PlaneSteps, z: PlaneScaled): Step {
-  const [D, N, O, P0] = [sym('D'), sym('n'), sym('O'), sym('P0')];
+  const { D, n: N, O, P0 } = SYM;
   const W = '\\tilde{\\mathbf{W}}';
   const lost = lostAtYourScale([
     ['n·D', s.denom, z.denom],
@@ -124,7 +124,7 @@ export function planeScaleStep(s: PlaneSteps, z: PlaneScaled): Step {
 
 /** The last plane step before the case is decided: the common power of two cancels from t. */
 export function planeUnscaleStep(s: PlaneSteps, z: PlaneScaled): Step {
-  const [D, N, O, P0, T] = [sym('D'), sym('n'), sym('O'), sym('P0'), sym('t')];
+  const { D, n: N, O, P0, t: T } = SYM;
   const k = z.scaleN + z.scaleW;
   return {
     id: 'unscale',

@@ -1,6 +1,6 @@
 import { dot, sphereSteps, type ReasonName, type SphereSteps } from 'rayhit';
 import type { SceneParts } from '../state/scene';
-import { col, sym } from './colors';
+import { col, SYM } from './colors';
 import { multiplies, pow2, sphereScaleStep, sphereUnscaleStep, tilde } from './scaled';
 import { fmt, fmtp, fmtVec, plain } from './fmt';
 import type { Step } from './types';
@@ -18,16 +18,7 @@ export interface SphereDerivation {
   readonly summary: string;
 }
 
-const O = sym('O');
-const D = sym('D');
-const C = sym('C');
-const T = sym('t');
-const R = sym('r');
-const A = sym('a');
-const B = sym('b');
-const Cc = sym('c');
-const DEL = sym('Delta');
-const L = sym('L');
+const { O, D, C, t: T, r: R, a: A, b: B, c: Cc, Delta: DEL, L } = SYM;
 
 export function sphereCaseWhy(s: SphereSteps): string {
   switch (s.why) {

@@ -18,7 +18,7 @@ import {
 } from 'rayhit';
 import type { SceneParts } from '../state/scene';
 import { angleBetweenDeg } from './angle';
-import { sym } from './colors';
+import { SYM } from './colors';
 import { fmt, fmtVec, plain } from './fmt';
 import type { Step } from './types';
 
@@ -45,10 +45,7 @@ export interface TransformDerivation {
   readonly summary: string;
 }
 
-const O = sym('O');
-const D = sym('D');
-const N = sym('n');
-const T = sym('t');
+const { O, D, n: N, t: T } = SYM;
 
 /** The unit sphere at the object-space origin; M places (and scales) it. */
 export const UNIT_SPHERE = { center: { x: 0, y: 0, z: 0 }, radius: 1 } as const;
