@@ -466,7 +466,7 @@
   <figcaption>
     <span class="notice" data-testid="preview-notice">{notice}</span>
     {#if frameError}<span class="warn">{frameError}</span>{/if}
-    <span class="sr-only" aria-live="polite">{announce}</span>
+    <span class="visually-hidden" aria-live="polite">{announce}</span>
   </figcaption>
 </figure>
 
@@ -528,13 +528,5 @@
   }
   .warn {
     color: #7a5200;
-  }
-  .sr-only {
-    position: absolute;
-    width: 1px;
-    height: 1px;
-    overflow: hidden;
-    clip-path: inset(50%);
-    white-space: nowrap;
   }
 </style>

@@ -354,7 +354,7 @@
       <button type="button" class="reset" onclick={resetView}>Reset view</button>
     {/if}
   </div>
-  <p class="sr-only" aria-live="polite">{announcement}</p>
+  <p class="visually-hidden" aria-live="polite">{announcement}</p>
 </div>
 
 <style>
@@ -496,16 +496,5 @@
   }
   .reset:focus-visible {
     outline: 3px solid var(--c-D);
-  }
-  .sr-only {
-    position: absolute;
-    width: 1px;
-    height: 1px;
-    margin: -1px;
-    padding: 0;
-    overflow: hidden;
-    clip-path: inset(50%);
-    white-space: nowrap;
-    border: 0;
   }
 </style>
