@@ -165,6 +165,18 @@ describe('typesetInto', () => {
     expect(el.firstChild!.childNodes[1]).toBe(html);
   });
 
+  it('edits a number with more digits in place, in the HTML and in the MathML', () => {
+    const el = new FakeNode(1, 'SPAN', HTML);
+    const tree = typesetInto(el as unknown as Element, 'c = 1.2 - r^2', OPTIONS, null);
+    created = 0;
+    textsChanged = 0;
+    typesetInto(el as unknown as Element, 'c = 1.25 - r^2', OPTIONS, tree);
+    // No node built: the glyph run's text, the <mn>'s one text node and the TeX annotation change.
+    expect(created).toBe(0);
+    expect(textsChanged).toBe(3);
+    expect(el.serialize()).toBe(fresh('c = 1.25 - r^2'));
+  });
+
   it('reuses the tree of a line shown before, and patches back to it', () => {
     const el = new FakeNode(1, 'SPAN', HTML);
     const a = 't_0 = 2.4825,\\quad t_1 = 3.7575';

@@ -63,6 +63,12 @@ function patchNode(parent: Node, live: Node, was: TexNode, now: TexNode): void {
   const a = was.children ?? [];
   const b = now.children ?? [];
   if (a.length === 0 && b.length === 0) return;
+  const run = textRun(live, a, b);
+  if (run) {
+    const text = b.map((n) => n.text as string).join('');
+    if (run.data !== text) run.data = text;
+    return;
+  }
   if (!childrenMap(live, a, b)) {
     if (!sameDeep(a, b)) parent.replaceChild(now.toNode(), live);
     return;
@@ -73,6 +79,18 @@ function patchNode(parent: Node, live: Node, was: TexNode, now: TexNode): void {
     patchNode(live, c, a[i]!, b[i]!);
     c = next;
   }
+}
+
+/**
+ * The one DOM text node of a MathML element whose children, in both trees, are text only. KaTeX
+ * writes a number as one <mn> with a text child per character and joins them into one DOM text
+ * node (KaTeX #3995), so a number with another count of characters changes that text, not the
+ * element (without this, every new number replaced its <mn>).
+ */
+function textRun(live: Node, a: readonly TexNode[], b: readonly TexNode[]): Text | null {
+  if (a.length === 0 || b.length === 0 || !a.every(isText) || !b.every(isText)) return null;
+  const only = live.firstChild;
+  return only && only === live.lastChild && isTextNode(only) ? only : null;
 }
 
 /**
