@@ -26,6 +26,17 @@ import { PRIM_NONE, PRIM_PLANE, PRIM_SPHERE, spawnTMin, ulp32 } from './shading'
 const DEFAULT_CAMERA = cameraForScene(DEFAULT_SCENE);
 const seed = Number(process.env.FC_SEED ?? Date.now() % 2 ** 31);
 
+/** A sphere and a plane in a 4-unit box, for the culling properties below. */
+const coord = fc.double({ min: -4, max: 4, noNaN: true });
+const sphereAndPlane = {
+  center: fc.record({ x: coord, y: coord, z: coord }),
+  radius: fc.double({ min: 0.05, max: 3, noNaN: true }),
+  normal: fc
+    .record({ x: coord, y: coord, z: coord })
+    .filter((n) => Math.hypot(n.x, n.y, n.z) > 1e-3),
+  point: fc.record({ x: coord, y: coord, z: coord }),
+};
+
 describe('camera: pixel → ray', () => {
   it('frames the sphere as the 3D views do, whatever the ray', () => {
     const c = DEFAULT_SCENE.sphere.center;
@@ -200,17 +211,11 @@ describe('shadow rays leave the plane out only where it cannot be hit', () => {
 
   it('where it is left out, no shadow ray of a seen point finds the plane (property)', () => {
     console.log(`plane shadow culling property: seed ${seed} (rerun with FC_SEED=${seed})`);
-    const coord = fc.double({ min: -4, max: 4, noNaN: true });
     let culled = 0;
     fc.assert(
       fc.property(
         fc.record({
-          center: fc.record({ x: coord, y: coord, z: coord }),
-          radius: fc.double({ min: 0.05, max: 3, noNaN: true }),
-          normal: fc
-            .record({ x: coord, y: coord, z: coord })
-            .filter((n) => Math.hypot(n.x, n.y, n.z) > 1e-3),
-          point: fc.record({ x: coord, y: coord, z: coord }),
+          ...sphereAndPlane,
         }),
         ({ center, radius, normal, point }) => {
           const sphere = { center, radius };
@@ -278,17 +283,11 @@ describe('the sphere is left out only of pixels where it is neither seen nor cas
 
   it('outside the region no primary ray hits the sphere, no shadow ray on the plane does (property)', () => {
     console.log(`sphere region property: seed ${seed} (rerun with FC_SEED=${seed})`);
-    const coord = fc.double({ min: -4, max: 4, noNaN: true });
     let outside = 0;
     fc.assert(
       fc.property(
         fc.record({
-          center: fc.record({ x: coord, y: coord, z: coord }),
-          radius: fc.double({ min: 0.05, max: 3, noNaN: true }),
-          normal: fc
-            .record({ x: coord, y: coord, z: coord })
-            .filter((n) => Math.hypot(n.x, n.y, n.z) > 1e-3),
-          point: fc.record({ x: coord, y: coord, z: coord }),
+          ...sphereAndPlane,
           // A camera of the scene's own, or one framed on the plane's point instead.
           framing: fc.boolean(),
           // Without the plane the region is the sphere's own bound alone.
