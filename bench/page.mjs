@@ -308,12 +308,14 @@ async function eventTiming(page, runs) {
 }
 
 const fmtMs = (x) => (x === null ? '<16' : Number.isFinite(x) ? x.toFixed(2) : 'n/a');
-const p98Event = (xs) => {
+/** A quantile of Event Timing durations; null (shown "<16") when it falls below the threshold. */
+const eventQuantile = (xs, q) => {
   // Unreported interactions are below the 16 ms threshold: sort them first.
   const vals = xs.map((x) => (x === null ? -1 : x));
-  const q = quantile(vals, 0.98);
-  return q < 0 ? null : q;
+  const v = quantile(vals, q);
+  return v < 0 ? null : v;
 };
+const p98Event = (xs) => eventQuantile(xs, 0.98);
 
 const server = await serve();
 const browser = await launchChromium();
@@ -374,8 +376,8 @@ try {
   const etRow = (name, xs, goal) =>
     row(
       name,
-      undefined,
-      undefined,
+      eventQuantile(xs, 0.5),
+      eventQuantile(xs, 0.95),
       p98Event(xs),
       goal ? `p98 ≤ ${GOALS.p98EventMs} ms` : '',
       goal ? (p98Event(xs) ?? 0) <= GOALS.p98EventMs : null,
