@@ -1,12 +1,16 @@
 // Screenshots of the built page in headless Chromium, and every console error / CSP violation.
-// Usage: node site/scripts/screenshot.mjs [outDir] [hash]   (serves site/dist itself)
+// Usage: node site/scripts/screenshot.mjs [outDir] [hash] [--readme]   (serves site/dist itself)
+//   --readme also copies the README's two pictures into docs/: the top of the page at 1440×900
+//   (docs/screenshot-desktop.png) and the ray–sphere section on a phone (docs/screenshot-phone.png).
 import { launchChromium } from '../../scripts/chromium.mjs';
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { mkdirSync } from 'node:fs';
+import { copyFileSync, mkdirSync } from 'node:fs';
 
-const outDir = process.argv[2] ?? '/tmp/rayhit-shots';
-const hash = process.argv[3] ?? '';
+const readme = process.argv.includes('--readme');
+const args = process.argv.slice(2).filter((a) => a !== '--readme');
+const outDir = args[0] ?? '/tmp/rayhit-shots';
+const hash = args[1] ?? '';
 mkdirSync(outDir, { recursive: true });
 const port = 4400 + Math.floor(Math.random() * 500);
 const server = spawn(process.execPath, [fileURLToPath(new URL('../serve.mjs', import.meta.url))], {
@@ -72,3 +76,9 @@ console.log(
   problems.length ? problems.join('\n') : 'no console errors, CSP violations or foreign requests',
 );
 console.log(`screenshots in ${outDir}`);
+if (readme) {
+  const docs = fileURLToPath(new URL('../../docs/', import.meta.url));
+  copyFileSync(`${outDir}/wide-top.png`, `${docs}screenshot-desktop.png`);
+  copyFileSync(`${outDir}/phone-sphere.png`, `${docs}screenshot-phone.png`);
+  console.log(`README pictures: ${docs}screenshot-desktop.png, ${docs}screenshot-phone.png`);
+}
