@@ -3,10 +3,12 @@
 // throw, never yield an invalid scene, never touch Object.prototype, and never put link text
 // into the page.
 //
-// The split: all 10,000 hashes go through the page's own parser (decodeScene from
-// site/src/state/url.ts, the module the page is built from) in this process; a sample of them
-// (every hand-written hostile link plus E2E_URL_NAVIGATIONS, default 200, of the generated
-// ones) is also loaded for real in Chromium, where the page parses location.hash on start.
+// Three passes: all 10,000 hashes go through the page's own parser (decodeScene from
+// site/src/state/url.ts, the module the page is built from) in this process; all 10,000 are
+// also pasted into an open page in Chromium (location.hash, parsed by the page's hashchange
+// handler: no uncaught error, the notice iff rejected, nothing injected, no prototype changed);
+// and a sample (every hand-written hostile link plus E2E_URL_NAVIGATIONS, default 200, of the
+// generated ones) is loaded as a fresh page, where the fields must show the parsed scene.
 import { beforeAll, describe, expect, test } from 'vitest';
 import fc from 'fast-check';
 import {
@@ -29,6 +31,7 @@ import {
   sceneFromFields,
   sceneFromUrl,
   waitForHashChange,
+  SECTION_IDS,
 } from './page';
 
 // A new seed each run, printed below; E2E_SEED=<n> replays one. (Seed 1850611136 found the
@@ -325,6 +328,83 @@ describe(`${FUZZ_RUNS} malformed or hostile links`, () => {
     expect(accepted).toBeGreaterThan(FUZZ_RUNS / 20);
     expect(accepted).toBeLessThan(FUZZ_RUNS);
   });
+
+  test(`in the browser, all ${FUZZ_RUNS} as links pasted into an open page: no uncaught error, the notice iff rejected`, async () => {
+    // The page's own hashchange handler parses each link (location.hash set in the page, as a
+    // link pasted into the address bar does); the parse the page should have made is decoded
+    // here from the hash as the browser normalised it.
+    const hashes = fc.sample(hashArb, { seed: SEED, numRuns: FUZZ_RUNS });
+    const o = await session.open();
+    const { page, problems } = o;
+    try {
+      const seen = await page.evaluate(
+        async ({ hashes, mark }) => {
+          const protos = (): string =>
+            JSON.stringify(
+              [Object.prototype, Array.prototype, Function.prototype, String.prototype].map((p) =>
+                Object.getOwnPropertyNames(p).sort(),
+              ),
+            );
+          const before = protos();
+          const out: { hash: string; notice: string | null; bad: string[] }[] = [];
+          for (const h of hashes) {
+            const href = location.href;
+            const changed = new Promise((resolve) =>
+              window.addEventListener('hashchange', resolve, { once: true }),
+            );
+            location.hash = h;
+            // No event when the URL did not change (the same link twice in a row).
+            if (location.href !== href) await changed;
+            // Svelte applies the new scene in microtasks after the handler.
+            for (let k = 0; k < 5; k++) await Promise.resolve();
+            const bad: string[] = [];
+            if (({} as Record<string, unknown>).polluted !== undefined) bad.push('polluted');
+            const injected = document.querySelectorAll(
+              'main img, main script, main iframe, [onerror], [onload]',
+            ).length;
+            if (injected > 0) bad.push(`${injected} injected elements`);
+            const notice = document.querySelector('.intro .notice')?.textContent ?? null;
+            if (notice?.includes(mark)) bad.push('link text in the notice');
+            out.push({ hash: location.hash, notice, bad });
+          }
+          if (protos() !== before)
+            out.push({ hash: '', notice: null, bad: ['a prototype changed'] });
+          if (document.body.innerText.includes(mark))
+            out.push({ hash: '', notice: null, bad: ['link text in the page'] });
+          return out;
+        },
+        { hashes, mark: MARK },
+      );
+      const failures: string[] = [];
+      let rejected = 0;
+      for (const [i, r] of seen.entries()) {
+        const bad = [...r.bad];
+        const id = r.hash.slice(1);
+        // A section's id scrolls to it and keeps the scene (and any notice) as it was.
+        if (r.hash !== '' && !(SECTION_IDS as readonly string[]).includes(id)) {
+          const d = openedWith(r.hash);
+          if (d.error !== null) rejected++;
+          if ((r.notice !== null) !== (d.error !== null))
+            bad.push(`notice ${r.notice === null ? 'missing' : 'shown'} for error ${d.error}`);
+          else if (d.error !== null && !r.notice!.includes(d.error))
+            bad.push(`notice "${r.notice}" does not give the reason "${d.error}"`);
+        }
+        if (bad.length)
+          failures.push(`#${i} ${JSON.stringify(r.hash.slice(0, 120))}: ${bad.join('; ')}`);
+      }
+      expect(failures.slice(0, 20)).toEqual([]);
+      expect(seen.length).toBe(FUZZ_RUNS);
+      // Both branches ran in the page: most links were rejected, some loaded a scene.
+      expect(rejected).toBeGreaterThan(FUZZ_RUNS / 2);
+      expect(rejected).toBeLessThan(FUZZ_RUNS);
+      expect(problems.pageErrors).toEqual([]);
+      expect(problems.consoleErrors).toEqual([]);
+      expect(problems.cspViolations).toEqual([]);
+      expect(problems.foreignRequests).toEqual([]);
+    } finally {
+      await o.close();
+    }
+  }, 900_000);
 
   test('in the browser: no uncaught error, the notice iff rejected, fields = the parsed scene', async () => {
     const generated = fc.sample(hashArb, { seed: SEED, numRuns: FUZZ_RUNS });
