@@ -41,6 +41,15 @@ try {
   process.exit(1);
 }
 
+// Vite writes every built asset as assets/<name>-<hash>.<ext>, the hash taken from its content:
+// a file of that name never changes, so it may be kept and reused without asking again. That is
+// what lets the page work offline once loaded: the preview's CPU fallback starts its Worker
+// only when needed, and the Worker's script request (fetched ahead by site/src/lazy/offline.ts)
+// must then be answered by the HTTP cache without a revalidation. Everything else (index.html,
+// which names the current hashes) is revalidated on every use.
+const HASHED_ASSET = /^assets\/[^/]+-[\w-]{8}\.[a-z0-9]+$/;
+const IMMUTABLE = 'public, max-age=31536000, immutable';
+
 /** Maps a URL path to a file under root, or null when it would leave root or is malformed. */
 function resolvePath(urlPath) {
   let decoded;
@@ -73,7 +82,9 @@ const server = createServer(async (req, res) => {
       'Content-Type': MIME[extname(file).toLowerCase()] ?? 'application/octet-stream',
       'Content-Length': body.length,
       'X-Content-Type-Options': 'nosniff',
-      'Cache-Control': 'no-cache',
+      'Cache-Control': HASHED_ASSET.test(file.slice(root.length).split(sep).join('/'))
+        ? IMMUTABLE
+        : 'no-cache',
     });
     res.end(req.method === 'HEAD' ? undefined : body);
   } catch {

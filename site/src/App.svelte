@@ -95,8 +95,11 @@
     window.addEventListener('hashchange', onhash);
     if (initial !== null) goTo(initial);
     const ray = document.getElementById('ray');
-    if (ray) void whenFirstScreen(ray).then(() => lazy.all());
-    else void lazy.all();
+    const loaded = ray ? whenFirstScreen(ray).then(() => lazy.all()) : lazy.all();
+    // Last, when idle: what the page fetches only on demand, so it works offline (lazy/offline.ts;
+    // if even its chunk cannot be fetched, the page stays as it is: online only).
+    const offline = (): Promise<void> => import('./lazy/offline').then((m) => m.warmForOffline());
+    void loaded.then(offline).catch(() => undefined);
     return () => {
       for (const type of input) window.removeEventListener(type, moved);
       window.removeEventListener('hashchange', onhash);

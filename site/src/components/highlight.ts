@@ -1,4 +1,5 @@
-// Syntax highlighting with Prism, loaded only when the Code section needs it. Prism tokenises;
+// Syntax highlighting with Prism, loaded when the Code section needs it (or, once the whole page
+// is up, ahead of time by lazy/offline.ts, so it works offline). Prism tokenises;
 // the page builds the DOM from the tokens itself (no innerHTML anywhere).
 import type PrismType from 'prismjs';
 
@@ -42,10 +43,15 @@ function convert(stream: PrismType.TokenStream): Tok[] {
   );
 }
 
+/** Prism with every language the page highlights, loaded once (now, if not yet). */
+export function loadHighlighter(): Promise<typeof PrismType> {
+  loading ??= loadPrism();
+  return loading;
+}
+
 /** Tokens of `code` in `lang`. */
 export async function tokenize(code: string, lang: Lang): Promise<Tok[]> {
-  loading ??= loadPrism();
-  const Prism = await loading;
+  const Prism = await loadHighlighter();
   const grammar = Prism.languages[lang];
   if (!grammar) return [code];
   return convert(Prism.tokenize(code, grammar));

@@ -1,9 +1,8 @@
-<script lang="ts">
+<script module lang="ts">
   // The real source files — the very ones the tests run — imported at build time (?raw),
-  // fetched when this section is first shown, highlighted by a lazily loaded Prism.
-  import { onMount } from 'svelte';
-  import { tokenize, type Lang, type Tok } from '../components/highlight';
-  import vectorStats from 'virtual:vector-stats';
+  // fetched when this section is first shown (or ahead, by lazy/offline.ts), highlighted by a
+  // lazily loaded Prism.
+  import { loadHighlighter } from '../components/highlight';
 
   type Loader = () => Promise<string>;
   // Only files that exist are matched, so a port that is not there yet simply has no tab.
@@ -21,6 +20,17 @@
     ],
     { query: '?raw', import: 'default' },
   ) as Record<string, Loader>;
+
+  /** Every listing and the highlighter, loaded now, so the page works offline (lazy/offline.ts). */
+  export function preloadCode(): Promise<unknown> {
+    return Promise.all([...Object.values(files).map((load) => load()), loadHighlighter()]);
+  }
+</script>
+
+<script lang="ts">
+  import { onMount } from 'svelte';
+  import { tokenize, type Lang, type Tok } from '../components/highlight';
+  import vectorStats from 'virtual:vector-stats';
 
   // Tab ids → keys of the last test run's results (written by `npm test`, read at build time).
   const RUN_KEYS: Record<string, 'typescript' | 'glsl' | 'c' | 'rust' | 'python'> = {
