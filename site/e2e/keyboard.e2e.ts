@@ -166,8 +166,8 @@ describe('a keyboard-only journey', () => {
     const preset = presetById('sphere-tangent');
     if (!preset) throw new Error('no preset sphere-tangent');
     await page.locator('#cheat').scrollIntoViewIfNeeded();
-    await page.locator('#cheat button[data-cheat]').first().focus();
-    await tabTo(page, `#cheat button[data-cheat="${preset.id}"]`);
+    await page.locator('#cheat a[data-cheat]').first().focus();
+    await tabTo(page, `#cheat a[data-cheat="${preset.id}"]`);
     await page.keyboard.press('Enter');
     await settle(page);
     expect(await page.evaluate(() => document.activeElement?.id)).toBe(`${preset.section}-title`);

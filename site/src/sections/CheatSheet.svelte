@@ -2,6 +2,7 @@
   import { tick } from 'svelte';
   import { PRESETS, type Preset } from '../state/presets';
   import { store } from '../state/store.svelte';
+  import { encodeScene } from '../state/url';
 
   const SECTION_NAME: Record<Preset['section'], string> = {
     ray: 'ray',
@@ -11,6 +12,22 @@
     geometric: 'geometric',
     precision: 'precision',
   };
+
+  // The page's own link for each scene, written as the store writes the address bar: this page,
+  // then the scene's hash (none for the default scene). Opened anywhere, the page reads it back.
+  const here = `${location.pathname}${location.search}`;
+  const href = (p: Preset): string => {
+    const hash = encodeScene(p.scene);
+    return hash ? `${here}#${hash}` : here;
+  };
+
+  /** A plain click loads the scene in place; any other (new tab, window, download) is the link's. */
+  function follow(e: MouseEvent, p: Preset): void {
+    if (e.defaultPrevented || e.button !== 0 || e.ctrlKey || e.metaKey || e.shiftKey || e.altKey)
+      return;
+    e.preventDefault();
+    void load(p);
+  }
 
   async function load(p: Preset): Promise<void> {
     store.load(p);
@@ -27,8 +44,8 @@
 <section id="cheat" class="section" aria-labelledby="cheat-title">
   <h2 id="cheat-title">9. Cheat sheet: every case</h2>
   <p class="prose">
-    Each row is a scene; choose it to load it and jump to its derivation. The reason is the name the
-    library (and every port) returns.
+    Each row is a scene and a link to it: choose it to load it and jump to its derivation, or open,
+    copy or share it like any link. The reason is the name the library (and every port) returns.
   </p>
   <div class="wrap">
     <!-- svelte-ignore a11y_no_redundant_roles (display: block on a phone drops implicit table roles) -->
@@ -50,7 +67,14 @@
           <!-- svelte-ignore a11y_no_redundant_roles (display: block on a phone drops implicit table roles) -->
           <tr role="row" class:current={store.presetId === p.id}>
             <th role="rowheader" scope="row">
-              <button type="button" data-cheat={p.id} onclick={() => load(p)}>{p.title}</button>
+              <a
+                href={href(p)}
+                data-cheat={p.id}
+                aria-current={store.presetId === p.id ? 'true' : undefined}
+                onclick={(e) => follow(e, p)}
+              >
+                {p.title}
+              </a>
             </th>
             <td role="cell" data-label="condition">{p.condition}</td>
             <td role="cell" data-label="result">{p.result}</td>
@@ -122,16 +146,16 @@
   tr.current {
     background: var(--highlight);
   }
-  button {
-    font: inherit;
+  /* A link (underlined, the page's focus ring), tall enough to tap on a phone. */
+  a {
+    display: inline-block;
     font-weight: 600;
     color: var(--accent);
-    background: none;
-    border: none;
-    padding: 0.2rem 0;
-    min-height: 2rem;
-    text-align: left;
+    padding: 0.35rem 0;
     text-decoration: underline;
-    cursor: pointer;
+    text-underline-offset: 0.15em;
+  }
+  a:hover {
+    text-decoration-thickness: 2px;
   }
 </style>

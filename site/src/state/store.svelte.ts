@@ -49,6 +49,9 @@ class SceneStore {
   loadFromHash(hash: string): void {
     const d = decodeScene(hash);
     this.current = d.scene;
+    // A pasted link or Back/Forward is not a preset: no row or button stays marked as current.
+    this.presetId = null;
+    this.#presetScene = null;
     this.notice =
       d.error === null
         ? null
