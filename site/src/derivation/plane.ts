@@ -148,10 +148,21 @@ export function planeDerivation(scene: PlaneInput): PlaneDerivation {
     ...(z ? [planeScaleStep(s, z)] : []),
     {
       id: 'distribute',
-      title: 'Distribute the dot product, take t out',
+      title: 'Expand the dot product',
+      sym: `(${O} - ${P0})\\cdot${N} + (${T}\\,${D})\\cdot${N} = 0`,
+      // Braces keep each tuple on one line: a narrow screen breaks the line between terms only.
+      num: z
+        ? `-{${fmtVec(z.W)}}\\cdot{${fmtVec(z.n)}} + (${T}\\,{${fmtVec(z.D)}})\\cdot{${fmtVec(z.n)}} = 0`
+        : `({${fmtVec(o)}} - {${fmtVec(p)}})\\cdot{${fmtVec(n)}} + (${T}\\,{${fmtVec(d)}})\\cdot{${fmtVec(n)}} = 0`,
+      why: 'Group the vector as (O − P₀) + tD; the dot product distributes over a sum, (u + v)·n = u·n + v·n, so one product becomes two: a part without t and a part with it.',
+      terms: ['O', 'P0', 'n', 't', 'D'],
+    },
+    {
+      id: 'factor',
+      title: 'Take t out',
       sym: `(${O} - ${P0})\\cdot${N} + ${T}\\,(${D}\\cdot${N}) = 0`,
       num: `${fmtp(-q.numer)} + ${T}\\cdot${fmtp(q.denom)} = 0`,
-      why: 'The dot product distributes over sums, and a scalar factor comes out: (tD)·n = t(D·n). What is left is linear in t.',
+      why: 'A scalar factor comes out of a dot product, (tD)·n = t(D·n): both dot products are now plain numbers, and what is left is linear in t.',
       terms: ['O', 'P0', 'n', 't', 'D'],
     },
     {
@@ -166,11 +177,19 @@ export function planeDerivation(scene: PlaneInput): PlaneDerivation {
     },
     {
       id: 'isolate',
-      title: 'Isolate t: one division, no quadratic',
+      title: 'Isolate the t term',
+      sym: `${T}\\,(${D}\\cdot${N}) = (${P0} - ${O})\\cdot${N}`,
+      num: `${T}\\cdot${fmtp(q.denom)} = ${fmt(q.numer)}`,
+      why: 'Subtracting the same number from both sides keeps an equation true: (O − P₀)·n moves across as −(O − P₀)·n = (P₀ − O)·n, and the t term stands alone on the left.',
+      terms: ['t', 'D', 'n', 'P0', 'O'],
+    },
+    {
+      id: 'divide',
+      title: 'Divide by D·n: one division, no quadratic',
       sym: `${T} = \\dfrac{(${P0} - ${O})\\cdot${N}}{${D}\\cdot${N}}`,
       num: `${T} = \\dfrac{${fmt(q.numer)}}{${fmt(q.denom)}} = ${fmt(q.tRaw)}`,
       why: !denomZero
-        ? 'The equation is linear in t, so it has exactly one solution when D·n ≠ 0.'
+        ? 'Dividing both sides by the same nonzero number keeps an equation true: with D·n ≠ 0 this linear equation has exactly one solution, and no quadratic formula is needed.'
         : Number.isNaN(s.tRaw)
           ? 'Division by zero is not a compile error: 0/0 is NaN at run time, and NaN fails every comparison, so an unchecked program silently calls it a miss — test D·n = 0 first.'
           : 'Division by zero is not a compile error: IEEE 754 gives ±∞ at run time (the sign follows the signs of the numerator and of the zero), and +∞ ≥ tMin would count as a hit if unchecked — test D·n = 0 first.',

@@ -5,6 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { renderStrict } from '../test-support/katexStrict';
 import { PRESETS } from '../state/presets';
 import { DEFAULT_SCENE, type Scene } from '../state/scene';
+import { SYM } from './colors';
 import { fmt, fmtp, fmtVec, plain, pow2Plain } from './fmt';
 import { geometricDerivation } from './geometric';
 import { planeDerivation } from './plane';
@@ -83,8 +84,11 @@ describe('the sphere derivation at |D| ~ 1e-160', () => {
       'substitute',
       'scale',
       'distribute',
+      'square',
+      'scalar',
       'collect',
       'formula',
+      'discriminant',
       'roots',
       'unscale',
       'choose',
@@ -107,11 +111,29 @@ describe('the sphere derivation at |D| ~ 1e-160', () => {
   });
 
   it('writes the library’s scaled a, b, c, Δ and roots, none of them 0 or ∞', () => {
-    expectFiniteNonzero(d.steps, ['distribute', 'collect', 'formula', 'roots', 'unscale']);
+    expectFiniteNonzero(d.steps, [
+      'scalar',
+      'collect',
+      'formula',
+      'discriminant',
+      'roots',
+      'unscale',
+    ]);
     expectFiniteNonzero(d.halfB, ['half-b', 'unit']);
+    // Before the scalar comes out no product is formed: the scaled vectors, as the scale step wrote them.
+    for (const id of ['distribute', 'square']) {
+      const num = byId(d.steps, id).num;
+      expect(num, id).not.toMatch(/infty|NaN/);
+      for (const x of [fmtVec(z.L), fmtVec(z.D), `${fmtp(z.r)}^2`, '\\tilde{'])
+        expect(num, id).toContain(x);
+    }
+    expect(byId(d.steps, 'scalar').num).toContain(`${fmtp(z.a)} + 2`);
+    expect(byId(d.steps, 'scalar').num).toContain(fmtp(z.halfB));
     const collect = byId(d.steps, 'collect').num;
     for (const x of [fmt(z.a), fmtp(z.b), fmtp(z.c)]) expect(collect).toContain(x);
-    expect(byId(d.steps, 'formula').num).toContain(fmt(z.discTextbook));
+    expect(byId(d.steps, 'formula').num).toContain(`-${fmtp(z.b)} \\pm`);
+    expect(byId(d.steps, 'formula').num).toContain(`2\\cdot${fmtp(z.a)}`);
+    expect(byId(d.steps, 'discriminant').num).toContain(fmt(z.discTextbook));
     expect(byId(d.steps, 'roots').num).toBe(
       `\\tilde{t}_0 = ${fmt(z.t0)},\\quad \\tilde{t}_1 = ${fmt(z.t1)}`,
     );
@@ -133,9 +155,26 @@ describe('the sphere derivation at |D| ~ 1e-160', () => {
   });
 
   it('writes the origin-centred quadratic for its scaled problem too', () => {
-    const sub = byId(d.origin, 'origin-sub');
-    expectFiniteNonzero(d.origin, ['origin-sub']);
-    expect(sub.num).toContain('\\tilde{t}');
+    const z0 = sphereDerivation({
+      ...scene,
+      sphere: { ...scene.sphere, center: v(0, 0, 0) },
+    }).solved.scaled!;
+    expectFiniteNonzero(d.origin, [
+      'origin-scalar',
+      'origin-collect',
+      'origin-formula',
+      'origin-discriminant',
+    ]);
+    // Your O and D until a product is formed; from the scalar on, the scaled problem's numbers.
+    expect(byId(d.origin, 'origin-distribute').num).toContain(fmtVec(scene.ray.direction));
+    expect(byId(d.origin, 'origin-distribute').num).not.toContain('\\tilde');
+    const scalar = byId(d.origin, 'origin-scalar');
+    expect(scalar.num).toContain(`\\tilde{t}`);
+    expect(scalar.num).toContain(`= ${pow2(z0.tExp)}\\,`);
+    expect(scalar.why).toContain('scaled problem');
+    const collect = byId(d.origin, 'origin-collect').num;
+    for (const x of [fmt(z0.a), fmtp(z0.b), fmtp(z0.c), '\\tilde{t}']) expect(collect).toContain(x);
+    expect(byId(d.origin, 'origin-discriminant').num).toContain(fmt(z0.discTextbook));
   });
 
   it('says there is nothing to carry back when the scaled problem has no real root', () => {
@@ -144,9 +183,10 @@ describe('the sphere derivation at |D| ~ 1e-160', () => {
       ray: { ...scene.ray, direction: times(v(1, 0.6, 0), 1e-170) },
     });
     expect(miss.solved.case).toBe('no-real-roots');
-    expect(byId(miss.steps, 'formula').num).toContain('< 0');
+    expect(byId(miss.steps, 'discriminant').num).toContain('< 0');
+    expect(byId(miss.steps, 'discriminant').decides).toBe(true);
     expect(byId(miss.steps, 'unscale').num).toContain('\\text{no root to carry back}');
-    expectFiniteNonzero(miss.steps, ['collect', 'formula']);
+    expectFiniteNonzero(miss.steps, ['collect', 'formula', 'discriminant']);
   });
 
   it('says the roots round to ∞ at your scale when 2^(k_D − k_L)·t̃ passes the largest double', () => {
@@ -157,7 +197,7 @@ describe('the sphere derivation at |D| ~ 1e-160', () => {
       sphere: { center: v(0, 0, 0), radius: 8 },
     });
     expect(far.solved.case).toBe('beyond');
-    expectFiniteNonzero(far.steps, ['collect', 'formula', 'roots']);
+    expectFiniteNonzero(far.steps, ['collect', 'formula', 'discriminant', 'roots']);
     expect(byId(far.steps, 'unscale').num).toContain('= \\infty');
     expect(byId(far.steps, 'unscale').why).toContain('rounds to ∞');
   });
@@ -202,8 +242,10 @@ describe('the plane derivation with every vector ~ 1e-160', () => {
       'substitute',
       'scale',
       'distribute',
+      'factor',
       'dots',
       'isolate',
+      'divide',
       'unscale',
       'decide',
       'side',
@@ -216,9 +258,16 @@ describe('the plane derivation with every vector ~ 1e-160', () => {
   });
 
   it('writes the library’s scaled dot products, none of them 0, and your t from their quotient', () => {
-    expectFiniteNonzero(p.steps, ['distribute', 'dots', 'isolate', 'unscale']);
+    expectFiniteNonzero(p.steps, ['distribute', 'factor', 'dots', 'isolate', 'divide', 'unscale']);
+    expect(byId(p.steps, 'distribute').num).toBe(
+      `-{${fmtVec(z.W)}}\\cdot{${fmtVec(z.n)}} + (${SYM.t}\\,{${fmtVec(z.D)}})\\cdot{${fmtVec(z.n)}} = 0`,
+    );
+    expect(byId(p.steps, 'factor').num).toBe(
+      `${fmtp(-z.numer)} + ${SYM.t}\\cdot${fmtp(z.denom)} = 0`,
+    );
     expect(byId(p.steps, 'dots').num).toContain(fmt(z.denom));
-    expect(byId(p.steps, 'isolate').num).toBe(
+    expect(byId(p.steps, 'isolate').num).toBe(`${SYM.t}\\cdot${fmtp(z.denom)} = ${fmt(z.numer)}`);
+    expect(byId(p.steps, 'divide').num).toBe(
       `\\textcolor{#B35900}{t} = \\dfrac{${fmt(z.numer)}}{${fmt(z.denom)}} = ${fmt(s.t)}`,
     );
     const k = pow2(-(z.scaleN + z.scaleW));

@@ -1,4 +1,4 @@
-import { dot, sphereSteps, type ReasonName, type SphereSteps } from 'rayhit';
+import { dot, sphereSteps, type ReasonName, type SphereSteps, type Vec3 } from 'rayhit';
 import type { SceneParts } from '../state/scene';
 import { col, SYM } from './colors';
 import { multiplies, pow2, sphereScaleStep, sphereUnscaleStep, tilde } from './scaled';
@@ -68,6 +68,115 @@ function caseTex(s: SphereSteps, tMin: number, tMax: number): string {
   }
 }
 
+/** Why the sign of Δ (the kernel's) says how many real roots there are. */
+function discWhy(s: SphereSteps): string {
+  if (s.discSign < 0)
+    return 'Δ < 0: a negative number has no real square root, so no real t solves the equation and the line misses the sphere (in code, √ of it is NaN).';
+  if (s.discSign === 0)
+    return 'Δ = 0: ±√Δ adds and subtracts nothing, so the two roots coincide and the ray is tangent.';
+  if (s.discSign > 0 || s.why === 'overflow')
+    return 'Δ > 0: √Δ is real and nonzero, so ± gives two different real roots, the entry and the exit.';
+  return 'The input is invalid, so there is no quadratic and no Δ to read.';
+}
+
+/** The numbers one list of expansion steps writes: the reader's, or a scaled problem's. */
+interface Expansion {
+  /** Ids are prefixed ('' for any centre, 'origin-' for C at the origin). */
+  readonly prefix: string;
+  /** The symbol of the vector from C to O: L, or O when C is the origin. */
+  readonly V: string;
+  readonly vTerm: 'L' | 'O';
+  /** That vector, D and r as written in the distribute and square lines. */
+  readonly v: Vec3;
+  readonly d: Vec3;
+  readonly r: number;
+  /** The symbol of t in those lines (t̃ for a scaled problem). */
+  readonly t: string;
+  /** The values from 'scalar' on: the kernel's a, b′, b, c, b² − 4ac, v·v, r and t's symbol. */
+  readonly q: {
+    readonly a: number;
+    readonly halfB: number;
+    readonly b: number;
+    readonly c: number;
+    readonly discTextbook: number;
+    readonly vv: number;
+    readonly r: number;
+    readonly t: string;
+    readonly delta: string;
+  };
+  /** Appended to the scalar step's numbers and its why (the origin list's word on scaling). */
+  readonly scalarNum?: string;
+  readonly scalarWhy?: string;
+  readonly solved: SphereSteps;
+  /** The discriminant step decides the case (highlighted). */
+  readonly discDecides?: boolean;
+}
+
+/** Distribute, the perfect square, the scalar out, collect, the formula, the discriminant. */
+function expansionSteps(e: Expansion): Step[] {
+  const { V, t, q } = e;
+  // Braces keep each tuple on one line: a narrow screen breaks the line between terms only.
+  const v = `{${fmtVec(e.v)}}`;
+  const td = `${t}\\,{${fmtVec(e.d)}}`;
+  const TD = `${T}${D}`;
+  const dt = q.discTextbook;
+  const discSign = dt > 0 ? '> 0' : dt === 0 ? '= 0' : dt < 0 ? '< 0' : '';
+  return [
+    {
+      id: `${e.prefix}distribute`,
+      title: 'Distribute the dot product',
+      sym: `(${V} + ${TD})\\cdot(${V} + ${TD}) = ${V}\\cdot${V} + ${V}\\cdot(${TD}) + (${TD})\\cdot${V} + (${TD})\\cdot(${TD}) = ${R}^2`,
+      num: `${v}\\cdot${v} + ${v}\\cdot(${td}) + (${td})\\cdot${v} + (${td})\\cdot(${td}) = ${fmtp(e.r)}^2`,
+      why: 'The dot product distributes over a sum in each factor, (u + v)·w = u·w + v·w, so the product of two two-term sums is four products, one for each pair of terms.',
+      terms: [e.vTerm, 't', 'D', 'r'],
+    },
+    {
+      id: `${e.prefix}square`,
+      title: 'Recognise the perfect square',
+      sym: `${V}\\cdot${V} + 2\\,${V}\\cdot(${TD}) + (${TD})\\cdot(${TD}) = ${R}^2`,
+      num: `${v}\\cdot${v} + 2\\,${v}\\cdot(${td}) + (${td})\\cdot(${td}) = ${fmtp(e.r)}^2`,
+      why: 'The dot product is symmetric, u·v = v·u, so the two middle terms are the same term twice: (u + v)·(u + v) = u·u + 2u·v + v·v, the vector form of (x + y)² = x² + 2xy + y².',
+      terms: [e.vTerm, 't', 'D', 'r'],
+    },
+    {
+      id: `${e.prefix}scalar`,
+      title: 'Pull the scalar t out',
+      sym: `${T}^2\\,(${D}\\cdot${D}) + 2${T}\\,(${D}\\cdot${V}) + ${V}\\cdot${V} = ${R}^2`,
+      num: `${q.t}^2\\cdot${fmtp(q.a)} + 2${q.t}\\cdot${fmtp(q.halfB)} + ${fmt(q.vv)} = ${fmtp(q.r)}^2${e.scalarNum ?? ''}`,
+      why:
+        'A scalar factor comes out of a dot product, (tu)·v = t(u·v), once from each side of (tD)·(tD), so t² and t stand beside the plain numbers D·D, D·' +
+        (e.vTerm === 'L' ? 'L and L·L.' : 'O and O·O.') +
+        (e.scalarWhy ?? ''),
+      terms: ['t', 'D', e.vTerm, 'r'],
+    },
+    {
+      id: `${e.prefix}collect`,
+      title: 'Collect into a t² + b t + c = 0',
+      sym: `${A}${T}^2 + ${B}${T} + ${Cc} = 0,\\quad ${A} = ${D}\\cdot${D},\\ ${B} = 2\\,${D}\\cdot${V},\\ ${Cc} = ${V}\\cdot${V} - ${R}^2`,
+      num: `${col('a', fmt(q.a))}\\,${q.t}^2 + ${col('b', fmtp(q.b))}\\,${q.t} + ${col('c', fmtp(q.c))} = 0`,
+      why: 'Subtract r² from both sides and name the coefficients: a second-degree equation in t, so up to two solutions — where the line enters and leaves.',
+      terms: ['a', 'b', 'c', 't'],
+    },
+    {
+      id: `${e.prefix}formula`,
+      title: 'The quadratic formula',
+      sym: `${T} = \\dfrac{-${B} \\pm \\sqrt{${DEL}}}{2${A}},\\quad ${DEL} = ${B}^2 - 4${A}${Cc}`,
+      num: `${q.t} = \\dfrac{-${fmtp(q.b)} \\pm \\sqrt{${q.delta}}}{2\\cdot${fmtp(q.a)}}`,
+      why: 'For a ≠ 0, completing the square turns a t² + b t + c = 0 into (2a t + b)² = b² − 4ac, and a square root of each side gives t = (−b ± √Δ) / 2a.',
+      terms: ['t', 'b', 'a', 'c', 'Delta'],
+    },
+    {
+      id: `${e.prefix}discriminant`,
+      title: 'The discriminant: how many roots',
+      sym: `${DEL} = ${B}^2 - 4${A}${Cc}:\\quad ${DEL} > 0 \\text{: two},\\ ${DEL} = 0 \\text{: one},\\ ${DEL} < 0 \\text{: none}`,
+      num: `${q.delta} = ${fmtp(q.b)}^2 - 4\\cdot${fmtp(q.a)}\\cdot${fmtp(q.c)} = ${col('Delta', fmt(dt))} ${discSign}`,
+      why: discWhy(e.solved),
+      terms: ['Delta', 'b', 'a', 'c'],
+      ...(e.discDecides ? { decides: true } : {}),
+    },
+  ];
+}
+
 export type SphereInput = SceneParts<'ray' | 'range' | 'sphere'>;
 
 export function sphereDerivation(scene: SphereInput): SphereDerivation {
@@ -82,8 +191,6 @@ export function sphereDerivation(scene: SphereInput): SphereDerivation {
   const q = z ?? s;
   const tq = z ? tilde('t') : T;
   const [t0q, t1q] = z ? ['\\tilde{t}_0', '\\tilde{t}_1'] : ['t_0', 't_1'];
-  const dt = q.discTextbook;
-  const discSign = dt > 0 ? '> 0' : dt === 0 ? '= 0' : dt < 0 ? '< 0' : '';
   const steps: Step[] = [
     {
       id: 'eq',
@@ -102,36 +209,28 @@ export function sphereDerivation(scene: SphereInput): SphereDerivation {
       terms: ['O', 'D', 't', 'C', 'L', 'r'],
     },
     ...(z ? [sphereScaleStep(s, z)] : []),
-    {
-      id: 'distribute',
-      title: 'Expand the square (distribute the dot product)',
-      sym: `(${L} + ${T}${D})\\cdot(${L} + ${T}${D}) = ${T}^2\\,(${D}\\cdot${D}) + 2${T}\\,(${D}\\cdot${L}) + ${L}\\cdot${L}`,
-      num: `${tq}^2\\cdot${fmtp(q.a)} + 2${tq}\\cdot${fmtp(q.halfB)} + ${fmt(dot(q.L, q.L))}`,
-      why: 'Like (x + y)² = x² + 2xy + y²: the dot product distributes and is symmetric, and the scalar t comes out of each term.',
-      terms: ['L', 't', 'D'],
-    },
-    {
-      id: 'collect',
-      title: 'Collect into a quadratic in t',
-      sym: `${A}${T}^2 + ${B}${T} + ${Cc} = 0,\\quad ${A} = ${D}\\cdot${D},\\ ${B} = 2\\,${D}\\cdot${L},\\ ${Cc} = ${L}\\cdot${L} - ${R}^2`,
-      num: `${col('a', fmt(q.a))}\\,${tq}^2 + ${col('b', fmtp(q.b))}\\,${tq} + ${col('c', fmtp(q.c))} = 0`,
-      why: 'Move r² to the left: a second-degree equation in t, so up to two solutions — where the line enters and leaves.',
-      terms: ['a', 'b', 'c', 't'],
-    },
-    {
-      id: 'formula',
-      title: 'The quadratic formula',
-      sym: `${T} = \\dfrac{-${B} \\pm \\sqrt{${DEL}}}{2${A}},\\quad ${DEL} = ${B}^2 - 4${A}${Cc}`,
-      num: `${z ? tilde('Delta') : DEL} = ${fmtp(q.b)}^2 - 4\\cdot${fmtp(q.a)}\\cdot${fmtp(q.c)} = ${col('Delta', fmt(dt))} ${discSign}`,
-      why:
-        s.discSign < 0
-          ? 'Δ < 0: the square root is not real, so the line misses the sphere (and √ of it is NaN in code).'
-          : s.discSign === 0
-            ? 'Δ = 0: the two roots coincide, the ray is tangent.'
-            : 'Δ > 0: two real roots, the entry and the exit.',
-      terms: ['t', 'b', 'a', 'c', 'Delta'],
-      decides: s.case === 'no-real-roots',
-    },
+    ...expansionSteps({
+      prefix: '',
+      V: L,
+      vTerm: 'L',
+      v: q.L,
+      d: z ? z.D : ray.direction,
+      r: z ? z.r : r,
+      t: tq,
+      q: {
+        a: q.a,
+        halfB: q.halfB,
+        b: q.b,
+        c: q.c,
+        discTextbook: q.discTextbook,
+        vv: dot(q.L, q.L),
+        r: z ? z.r : r,
+        t: tq,
+        delta: z ? tilde('Delta') : DEL,
+      },
+      solved: s,
+      discDecides: s.case === 'no-real-roots',
+    }),
     {
       id: 'roots',
       title: 'The two roots, ordered',
@@ -156,6 +255,7 @@ export function sphereDerivation(scene: SphereInput): SphereDerivation {
   ];
   const s0 = sphereSteps(ray, { center: { x: 0, y: 0, z: 0 }, radius: r }, range);
   const z0 = s0.scaled;
+  const q0 = z0 ?? s0;
   const origin: Step[] = [
     {
       id: 'origin-eq',
@@ -167,27 +267,49 @@ export function sphereDerivation(scene: SphereInput): SphereDerivation {
     },
     {
       id: 'origin-sub',
-      title: 'Substitute the ray and expand',
-      sym: `(${O} + ${T}${D})\\cdot(${O} + ${T}${D}) = (${D}\\cdot${D})\\,${T}^2 + 2(${O}\\cdot${D})\\,${T} + ${O}\\cdot${O} = ${R}^2`,
-      num: z0
-        ? `${fmt(z0.a)}\\,${tilde('t')}^2 + ${fmtp(z0.b)}\\,${tilde('t')} + ${fmtp(z0.c)} = 0,\\quad ${T} = ${pow2(z0.tExp)}\\,${tilde('t')}`
-        : `${fmt(s0.a)}\\,${T}^2 + ${fmtp(s0.b)}\\,${T} + ${fmtp(s0.c)} = 0`,
-      why:
-        'The dot product distributes like multiplication; moving r² across gives a quadratic in t.' +
-        (z0
-          ? ` Written out for the scaled problem: squaring your numbers as given would leave the range of a double, so the library first multiplies ${multiplies(
+      title: 'Substitute the ray',
+      sym: `(${O} + ${T}${D})\\cdot(${O} + ${T}${D}) = ${R}^2`,
+      num: `({${fmtVec(o)}} + ${T}\\,{${fmtVec(ray.direction)}})\\cdot({${fmtVec(o)}} + ${T}\\,{${fmtVec(ray.direction)}}) = ${fmtp(r)}^2`,
+      why: 'The hit is a point of the ray that is on the sphere: put O + tD in for P.',
+      terms: ['O', 'D', 't', 'r'],
+    },
+    ...expansionSteps({
+      prefix: 'origin-',
+      V: O,
+      vTerm: 'O',
+      // No product is formed until the scalar comes out: these two lines keep your numbers.
+      v: o,
+      d: ray.direction,
+      r,
+      t: T,
+      q: {
+        a: q0.a,
+        halfB: q0.halfB,
+        b: q0.b,
+        c: q0.c,
+        discTextbook: q0.discTextbook,
+        vv: dot(q0.L, q0.L),
+        r: z0 ? z0.r : r,
+        t: z0 ? tilde('t') : T,
+        delta: z0 ? tilde('Delta') : DEL,
+      },
+      ...(z0
+        ? {
+            scalarNum: `,\\quad ${T} = ${pow2(z0.tExp)}\\,${tilde('t')}`,
+            scalarWhy: ` From here on the numbers are the scaled problem's: squaring yours as given would leave the range of a double, so the library first multiplies ${multiplies(
               [
                 ['D', s0.scaleD],
                 ['O and r', s0.scaleL],
               ],
-            )} (exact; see the steps for any centre).`
-          : ''),
-      terms: ['O', 'D', 't', 'r'],
-    },
+            )} (exact; see the steps for any centre).`,
+          }
+        : {}),
+      solved: s0,
+    }),
     {
       id: 'origin-roots',
       title: 'Its roots',
-      sym: `${T} = \\dfrac{-${B} \\pm \\sqrt{${B}^2 - 4${A}${Cc}}}{2${A}}`,
+      sym: `t_0 \\le t_1:\\quad t_0, t_1 = \\dfrac{-${B} \\mp \\sqrt{${DEL}}}{2${A}}`,
       num:
         s0.valid && s0.discSign >= 0
           ? `t_0 = ${fmt(s0.t0)},\\quad t_1 = ${fmt(s0.t1)}`
