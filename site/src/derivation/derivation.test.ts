@@ -257,28 +257,15 @@ describe('the derivations go one algebraic operation per step', () => {
     expect(disc.why.startsWith('Δ > 0')).toBe(true);
   });
 
-  it('sphere, C at the origin: the same operations, each its own step, with the numbers for C = 0', () => {
+  it('sphere, C at the origin: a short first pass, the quadratic and its roots for C = 0', () => {
     const d = sphereDerivation(scene);
     const s0 = sphereSteps(ray, { center: { x: 0, y: 0, z: 0 }, radius: sphere.radius }, range);
-    const steps = inOrder(d.origin, [
-      'origin-eq',
-      'origin-sub',
-      ...SPHERE.map((id) => `origin-${id}`),
-      'origin-roots',
-    ]);
-    const any = sphereDerivation(scene).steps;
-    for (const st of steps.slice(2, -1)) {
-      const twin = any.find((x) => `origin-${x.id}` === st.id)!;
-      expect(st.title, st.id).toBe(twin.title);
-      expect(st.why.length, st.id).toBeGreaterThan(30);
-    }
+    inOrder(d.origin, ['origin-eq', 'origin-sub', 'origin-roots']);
     const byId = (id: string) => d.origin.find((st) => st.id === id)!;
-    expect(byId('origin-sub').num).toContain(fmtVec(ray.origin));
-    expect(byId('origin-square').num).toContain(`2\\,{${fmtVec(ray.origin)}}`);
-    expect(byId('origin-scalar').num).toContain(`\\cdot${fmtp(s0.halfB)} + `);
     for (const x of [fmt(s0.a), fmtp(s0.b), fmtp(s0.c)])
-      expect(byId('origin-collect').num).toContain(x);
-    expect(byId('origin-discriminant').num).toContain(fmt(s0.discTextbook));
+      expect(byId('origin-sub').num).toContain(x);
+    // It points to the any-centre list, where each operation is its own step.
+    expect(byId('origin-sub').why).toContain('one at a time');
     expect(byId('origin-roots').num).toBe(`t_0 = ${fmt(s0.t0)},\\quad t_1 = ${fmt(s0.t1)}`);
   });
 

@@ -104,9 +104,6 @@ interface Expansion {
     readonly t: string;
     readonly delta: string;
   };
-  /** Appended to the scalar step's numbers and its why (the origin list's word on scaling). */
-  readonly scalarNum?: string;
-  readonly scalarWhy?: string;
   readonly solved: SphereSteps;
   /** The discriminant step decides the case (highlighted). */
   readonly discDecides?: boolean;
@@ -142,11 +139,10 @@ function expansionSteps(e: Expansion): Step[] {
       id: `${e.prefix}scalar`,
       title: 'Pull the scalar t out',
       sym: `${T}^2\\,(${D}\\cdot${D}) + 2${T}\\,(${D}\\cdot${V}) + ${V}\\cdot${V} = ${R}^2`,
-      num: `${q.t}^2\\cdot${fmtp(q.a)} + 2${q.t}\\cdot${fmtp(q.halfB)} + ${fmt(q.vv)} = ${fmtp(q.r)}^2${e.scalarNum ?? ''}`,
+      num: `${q.t}^2\\cdot${fmtp(q.a)} + 2${q.t}\\cdot${fmtp(q.halfB)} + ${fmt(q.vv)} = ${fmtp(q.r)}^2`,
       why:
         'A scalar factor comes out of a dot product, (tu)·v = t(u·v), once from each side of (tD)·(tD), so t² and t stand beside the plain numbers D·D, D·' +
-        (e.vTerm === 'L' ? 'L and L·L.' : 'O and O·O.') +
-        (e.scalarWhy ?? ''),
+        (e.vTerm === 'L' ? 'L and L·L.' : 'O and O·O.'),
       terms: ['t', 'D', e.vTerm, 'r'],
     },
     {
@@ -255,7 +251,6 @@ export function sphereDerivation(scene: SphereInput): SphereDerivation {
   ];
   const s0 = sphereSteps(ray, { center: { x: 0, y: 0, z: 0 }, radius: r }, range);
   const z0 = s0.scaled;
-  const q0 = z0 ?? s0;
   const origin: Step[] = [
     {
       id: 'origin-eq',
@@ -267,49 +262,27 @@ export function sphereDerivation(scene: SphereInput): SphereDerivation {
     },
     {
       id: 'origin-sub',
-      title: 'Substitute the ray',
-      sym: `(${O} + ${T}${D})\\cdot(${O} + ${T}${D}) = ${R}^2`,
-      num: `({${fmtVec(o)}} + ${T}\\,{${fmtVec(ray.direction)}})\\cdot({${fmtVec(o)}} + ${T}\\,{${fmtVec(ray.direction)}}) = ${fmtp(r)}^2`,
-      why: 'The hit is a point of the ray that is on the sphere: put O + tD in for P.',
-      terms: ['O', 'D', 't', 'r'],
-    },
-    ...expansionSteps({
-      prefix: 'origin-',
-      V: O,
-      vTerm: 'O',
-      // No product is formed until the scalar comes out: these two lines keep your numbers.
-      v: o,
-      d: ray.direction,
-      r,
-      t: T,
-      q: {
-        a: q0.a,
-        halfB: q0.halfB,
-        b: q0.b,
-        c: q0.c,
-        discTextbook: q0.discTextbook,
-        vv: dot(q0.L, q0.L),
-        r: z0 ? z0.r : r,
-        t: z0 ? tilde('t') : T,
-        delta: z0 ? tilde('Delta') : DEL,
-      },
-      ...(z0
-        ? {
-            scalarNum: `,\\quad ${T} = ${pow2(z0.tExp)}\\,${tilde('t')}`,
-            scalarWhy: ` From here on the numbers are the scaled problem's: squaring yours as given would leave the range of a double, so the library first multiplies ${multiplies(
+      title: 'Substitute the ray and expand',
+      sym: `(${O} + ${T}${D})\\cdot(${O} + ${T}${D}) = (${D}\\cdot${D})\\,${T}^2 + 2(${O}\\cdot${D})\\,${T} + ${O}\\cdot${O} = ${R}^2`,
+      num: z0
+        ? `${fmt(z0.a)}\\,${tilde('t')}^2 + ${fmtp(z0.b)}\\,${tilde('t')} + ${fmtp(z0.c)} = 0,\\quad ${T} = ${pow2(z0.tExp)}\\,${tilde('t')}`
+        : `${fmt(s0.a)}\\,${T}^2 + ${fmtp(s0.b)}\\,${T} + ${fmtp(s0.c)} = 0`,
+      why:
+        'The dot product distributes like multiplication; moving r² across gives a quadratic in t. Each of these steps is taken one at a time for any centre below.' +
+        (z0
+          ? ` Written out for the scaled problem: squaring your numbers as given would leave the range of a double, so the library first multiplies ${multiplies(
               [
                 ['D', s0.scaleD],
                 ['O and r', s0.scaleL],
               ],
-            )} (exact; see the steps for any centre).`,
-          }
-        : {}),
-      solved: s0,
-    }),
+            )} (exact; see the steps for any centre).`
+          : ''),
+      terms: ['O', 'D', 't', 'r'],
+    },
     {
       id: 'origin-roots',
       title: 'Its roots',
-      sym: `t_0 \\le t_1:\\quad t_0, t_1 = \\dfrac{-${B} \\mp \\sqrt{${DEL}}}{2${A}}`,
+      sym: `${T} = \\dfrac{-${B} \\pm \\sqrt{${B}^2 - 4${A}${Cc}}}{2${A}}`,
       num:
         s0.valid && s0.discSign >= 0
           ? `t_0 = ${fmt(s0.t0)},\\quad t_1 = ${fmt(s0.t1)}`
