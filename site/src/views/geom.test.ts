@@ -354,6 +354,19 @@ describe('the view frame (scenes of any magnitude are drawn in units near 1)', (
     for (const h of hs) expect(onScreen(h.p, 1.5), `${h.id} at ${h.p.toArray()}`).toBe(true);
   });
 
+  it('frames a subnormal D beside an O near 1e293, where O + D rounds back to O (seed 1898502740)', () => {
+    const m = planeModel(
+      v3(0, -8.999999999999977e292, 0),
+      v3(0, 5e-323, 0),
+      v3(5e-324, -8.999999999999977e292, 0),
+      v3(0, 0, 5e-324),
+    );
+    const hs = handleNdc(m);
+    expect(hs.map((h) => h.id)).toEqual(['O', 'D', 'P0', 'n']);
+    for (const h of hs.filter((h) => h.id !== 'n'))
+      expect(onScreen(h.p, 1.001), `${h.id} at ${h.p.toArray()}`).toBe(true);
+  });
+
   it(`puts O, the tip of D and P0 on screen for scenes from 1e-323 to 1e300 (seed ${seed})`, () => {
     // Each coordinate m × 10^e with its own exponent: scenes mixing subnormal and huge numbers.
     const big = fc

@@ -78,6 +78,12 @@ export interface Bounds {
 export function sceneBounds(model: ViewModel): Bounds {
   const pts: V3[] = [model.origin, add(model.origin, model.direction)];
   const radii: Array<[V3, number]> = [];
+  // O + D rounds back toward O when |D| is far below O's last digit (O ~ 1e292 beside D ~ 1e-322,
+  // found by geom.test.ts seed 1898502740), but the view draws the tip from D itself
+  // (toViewModel): then the bounds cover it as a sphere of radius |D| around O.
+  const dLen = len(model.direction);
+  const tipLost = Math.abs(distance(pts[1]!, model.origin) - dLen) > 1e-9 * dLen;
+  if (tipLost && isFiniteV(model.origin) && Number.isFinite(dLen)) radii.push([model.origin, dLen]);
   const m = model.matrix;
   if (model.sphere) {
     const c = m ? transformPoint(m, model.sphere.center) : model.sphere.center;
