@@ -79,96 +79,72 @@ function discWhy(s: SphereSteps): string {
   return 'The input is invalid, so there is no quadratic and no Δ to read.';
 }
 
-/** The numbers one list of expansion steps writes: the reader's, or a scaled problem's. */
-interface Expansion {
-  /** Ids are prefixed ('' for any centre, 'origin-' for C at the origin). */
-  readonly prefix: string;
-  /** The symbol of the vector from C to O: L, or O when C is the origin. */
-  readonly V: string;
-  readonly vTerm: 'L' | 'O';
-  /** That vector, D and r as written in the distribute and square lines. */
-  readonly v: Vec3;
-  readonly d: Vec3;
-  readonly r: number;
-  /** The symbol of t in those lines (t̃ for a scaled problem). */
-  readonly t: string;
-  /** The values from 'scalar' on: the kernel's a, b′, b, c, b² − 4ac, v·v, r and t's symbol. */
-  readonly q: {
-    readonly a: number;
-    readonly halfB: number;
-    readonly b: number;
-    readonly c: number;
-    readonly discTextbook: number;
-    readonly vv: number;
-    readonly r: number;
-    readonly t: string;
-    readonly delta: string;
-  };
-  readonly solved: SphereSteps;
-  /** The discriminant step decides the case (highlighted). */
-  readonly discDecides?: boolean;
-}
-
-/** Distribute, the perfect square, the scalar out, collect, the formula, the discriminant. */
-function expansionSteps(e: Expansion): Step[] {
-  const { V, t, q } = e;
+/**
+ * Distribute, the perfect square, the scalar out, collect, the formula and the discriminant, for
+ * any centre: with the reader's numbers, or at extreme scales the scaled problem's (tilded), which
+ * the library solved.
+ */
+function expansionSteps(s: SphereSteps, direction: Vec3, radius: number): Step[] {
+  const z = s.scaled;
+  const q = z ?? s;
+  const t = z ? tilde('t') : T;
+  const delta = z ? tilde('Delta') : DEL;
+  const r = z ? z.r : radius;
   // Braces keep each tuple on one line: a narrow screen breaks the line between terms only.
-  const v = `{${fmtVec(e.v)}}`;
-  const td = `${t}\\,{${fmtVec(e.d)}}`;
+  const v = `{${fmtVec(q.L)}}`;
+  const td = `${t}\\,{${fmtVec(z ? z.D : direction)}}`;
   const TD = `${T}${D}`;
   const dt = q.discTextbook;
   const discSign = dt > 0 ? '> 0' : dt === 0 ? '= 0' : dt < 0 ? '< 0' : '';
   return [
     {
-      id: `${e.prefix}distribute`,
+      id: 'distribute',
       title: 'Distribute the dot product',
-      sym: `(${V} + ${TD})\\cdot(${V} + ${TD}) = ${V}\\cdot${V} + ${V}\\cdot(${TD}) + (${TD})\\cdot${V} + (${TD})\\cdot(${TD}) = ${R}^2`,
-      num: `${v}\\cdot${v} + ${v}\\cdot(${td}) + (${td})\\cdot${v} + (${td})\\cdot(${td}) = ${fmtp(e.r)}^2`,
+      sym: `(${L} + ${TD})\\cdot(${L} + ${TD}) = ${L}\\cdot${L} + ${L}\\cdot(${TD}) + (${TD})\\cdot${L} + (${TD})\\cdot(${TD}) = ${R}^2`,
+      num: `${v}\\cdot${v} + ${v}\\cdot(${td}) + (${td})\\cdot${v} + (${td})\\cdot(${td}) = ${fmtp(r)}^2`,
       why: 'The dot product distributes over a sum in each factor, (u + v)·w = u·w + v·w, so the product of two two-term sums is four products, one for each pair of terms.',
-      terms: [e.vTerm, 't', 'D', 'r'],
+      terms: ['L', 't', 'D', 'r'],
     },
     {
-      id: `${e.prefix}square`,
+      id: 'square',
       title: 'Recognise the perfect square',
-      sym: `${V}\\cdot${V} + 2\\,${V}\\cdot(${TD}) + (${TD})\\cdot(${TD}) = ${R}^2`,
-      num: `${v}\\cdot${v} + 2\\,${v}\\cdot(${td}) + (${td})\\cdot(${td}) = ${fmtp(e.r)}^2`,
+      sym: `${L}\\cdot${L} + 2\\,${L}\\cdot(${TD}) + (${TD})\\cdot(${TD}) = ${R}^2`,
+      num: `${v}\\cdot${v} + 2\\,${v}\\cdot(${td}) + (${td})\\cdot(${td}) = ${fmtp(r)}^2`,
       why: 'The dot product is symmetric, u·v = v·u, so the two middle terms are the same term twice: (u + v)·(u + v) = u·u + 2u·v + v·v, the vector form of (x + y)² = x² + 2xy + y².',
-      terms: [e.vTerm, 't', 'D', 'r'],
+      terms: ['L', 't', 'D', 'r'],
     },
     {
-      id: `${e.prefix}scalar`,
+      id: 'scalar',
       title: 'Pull the scalar t out',
-      sym: `${T}^2\\,(${D}\\cdot${D}) + 2${T}\\,(${D}\\cdot${V}) + ${V}\\cdot${V} = ${R}^2`,
-      num: `${q.t}^2\\cdot${fmtp(q.a)} + 2${q.t}\\cdot${fmtp(q.halfB)} + ${fmt(q.vv)} = ${fmtp(q.r)}^2`,
-      why:
-        'A scalar factor comes out of a dot product, (tu)·v = t(u·v), once from each side of (tD)·(tD), so t² and t stand beside the plain numbers D·D, D·' +
-        (e.vTerm === 'L' ? 'L and L·L.' : 'O and O·O.'),
-      terms: ['t', 'D', e.vTerm, 'r'],
+      sym: `${T}^2\\,(${D}\\cdot${D}) + 2${T}\\,(${D}\\cdot${L}) + ${L}\\cdot${L} = ${R}^2`,
+      num: `${t}^2\\cdot${fmtp(q.a)} + 2${t}\\cdot${fmtp(q.halfB)} + ${fmt(dot(q.L, q.L))} = ${fmtp(r)}^2`,
+      why: 'A scalar factor comes out of a dot product, (tu)·v = t(u·v), once from each side of (tD)·(tD), so t² and t stand beside the plain numbers D·D, D·L and L·L.',
+      terms: ['t', 'D', 'L', 'r'],
     },
     {
-      id: `${e.prefix}collect`,
+      id: 'collect',
       title: 'Collect into a t² + b t + c = 0',
-      sym: `${A}${T}^2 + ${B}${T} + ${Cc} = 0,\\quad ${A} = ${D}\\cdot${D},\\ ${B} = 2\\,${D}\\cdot${V},\\ ${Cc} = ${V}\\cdot${V} - ${R}^2`,
-      num: `${col('a', fmt(q.a))}\\,${q.t}^2 + ${col('b', fmtp(q.b))}\\,${q.t} + ${col('c', fmtp(q.c))} = 0`,
+      sym: `${A}${T}^2 + ${B}${T} + ${Cc} = 0,\\quad ${A} = ${D}\\cdot${D},\\ ${B} = 2\\,${D}\\cdot${L},\\ ${Cc} = ${L}\\cdot${L} - ${R}^2`,
+      num: `${col('a', fmt(q.a))}\\,${t}^2 + ${col('b', fmtp(q.b))}\\,${t} + ${col('c', fmtp(q.c))} = 0`,
       why: 'Subtract r² from both sides and name the coefficients: a second-degree equation in t, so up to two solutions — where the line enters and leaves.',
       terms: ['a', 'b', 'c', 't'],
     },
     {
-      id: `${e.prefix}formula`,
+      id: 'formula',
       title: 'The quadratic formula',
       sym: `${T} = \\dfrac{-${B} \\pm \\sqrt{${DEL}}}{2${A}},\\quad ${DEL} = ${B}^2 - 4${A}${Cc}`,
-      num: `${q.t} = \\dfrac{-${fmtp(q.b)} \\pm \\sqrt{${q.delta}}}{2\\cdot${fmtp(q.a)}}`,
+      num: `${t} = \\dfrac{-${fmtp(q.b)} \\pm \\sqrt{${delta}}}{2\\cdot${fmtp(q.a)}}`,
       why: 'For a ≠ 0, completing the square turns a t² + b t + c = 0 into (2a t + b)² = b² − 4ac, and a square root of each side gives t = (−b ± √Δ) / 2a.',
       terms: ['t', 'b', 'a', 'c', 'Delta'],
     },
     {
-      id: `${e.prefix}discriminant`,
+      id: 'discriminant',
       title: 'The discriminant: how many roots',
       sym: `${DEL} = ${B}^2 - 4${A}${Cc}:\\quad ${DEL} > 0 \\text{: two},\\ ${DEL} = 0 \\text{: one},\\ ${DEL} < 0 \\text{: none}`,
-      num: `${q.delta} = ${fmtp(q.b)}^2 - 4\\cdot${fmtp(q.a)}\\cdot${fmtp(q.c)} = ${col('Delta', fmt(dt))} ${discSign}`,
-      why: discWhy(e.solved),
+      num: `${delta} = ${fmtp(q.b)}^2 - 4\\cdot${fmtp(q.a)}\\cdot${fmtp(q.c)} = ${col('Delta', fmt(dt))} ${discSign}`,
+      why: discWhy(s),
       terms: ['Delta', 'b', 'a', 'c'],
-      ...(e.discDecides ? { decides: true } : {}),
+      ...(s.case === 'no-real-roots' ? { decides: true } : {}),
     },
   ];
 }
@@ -185,7 +161,6 @@ export function sphereDerivation(scene: SphereInput): SphereDerivation {
   // solved; the steps 'scale' and 'unscale' frame them.
   const z = s.scaled;
   const q = z ?? s;
-  const tq = z ? tilde('t') : T;
   const [t0q, t1q] = z ? ['\\tilde{t}_0', '\\tilde{t}_1'] : ['t_0', 't_1'];
   const steps: Step[] = [
     {
@@ -205,28 +180,7 @@ export function sphereDerivation(scene: SphereInput): SphereDerivation {
       terms: ['O', 'D', 't', 'C', 'L', 'r'],
     },
     ...(z ? [sphereScaleStep(s, z)] : []),
-    ...expansionSteps({
-      prefix: '',
-      V: L,
-      vTerm: 'L',
-      v: q.L,
-      d: z ? z.D : ray.direction,
-      r: z ? z.r : r,
-      t: tq,
-      q: {
-        a: q.a,
-        halfB: q.halfB,
-        b: q.b,
-        c: q.c,
-        discTextbook: q.discTextbook,
-        vv: dot(q.L, q.L),
-        r: z ? z.r : r,
-        t: tq,
-        delta: z ? tilde('Delta') : DEL,
-      },
-      solved: s,
-      discDecides: s.case === 'no-real-roots',
-    }),
+    ...expansionSteps(s, ray.direction, r),
     {
       id: 'roots',
       title: 'The two roots, ordered',
