@@ -151,6 +151,8 @@ export interface OpenOptions {
   /** Wait for the page to be drawn (default true). */
   readonly ready?: boolean;
   readonly hasTouch?: boolean;
+  /** Mobile viewport rules (the meta viewport, touch-first defaults), as on a phone. */
+  readonly isMobile?: boolean;
 }
 
 // Runs before any page script, in every frame: CSP violations go to a window array (for
@@ -195,6 +197,7 @@ export async function openPage(
     viewport: opts.viewport ?? { width: 1280, height: 900 },
     deviceScaleFactor: 1,
     hasTouch: opts.hasTouch ?? false,
+    isMobile: opts.isMobile ?? false,
   });
   const problems: Problems = {
     consoleErrors: [],

@@ -3,10 +3,10 @@
 // touchscreen sends them) in a 390×844 mobile context. The scene, the O fields, the derivation
 // and the link follow; the page does not scroll under the finger; nothing is logged as an error.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import type { BrowserContext, CDPSession, Page } from 'playwright-core';
+import type { CDPSession, Page } from 'playwright-core';
 import { rayDerivation } from '../src/derivation/ray';
 import type { Scene } from '../src/state/scene';
-import { allProblems, type Problems, settle, useSession, waitForReady } from './harness';
+import { allProblems, type Opened, settle, useSession } from './harness';
 import {
   derivationTex,
   duplicateFieldsAgree,
@@ -26,61 +26,19 @@ const session = useSession();
 const MOUSE_PICK_RADIUS = 16;
 const TOUCH_PICK_RADIUS = 28;
 
-interface Phone {
-  readonly context: BrowserContext;
-  readonly page: Page;
-  readonly problems: Problems;
-}
+/** A phone: 390×844 CSS pixels, touch, mobile viewport rules. */
+let phone: Opened;
 
-let phone: Phone;
-
-/**
- * A phone: 390×844 CSS pixels, touch, mobile viewport rules. The harness's openPage has no
- * isMobile, so the context is made here and records what the harness records of a page.
- */
-async function openPhone(): Promise<Phone> {
-  const context = await session.browser.newContext({
+beforeAll(async () => {
+  phone = await session.open({
     viewport: { width: 390, height: 844 },
-    deviceScaleFactor: 1,
     hasTouch: true,
     isMobile: true,
   });
-  const problems: Problems = {
-    consoleErrors: [],
-    pageErrors: [],
-    foreignRequests: [],
-    cspViolations: [],
-    dialogs: [],
-  };
-  const origin = session.server.origin;
-  context.on('request', (r) => {
-    const u = new URL(r.url());
-    if (u.protocol !== 'data:' && u.protocol !== 'blob:' && u.origin !== origin)
-      problems.foreignRequests.push(`${r.method()} ${r.url()}`);
-  });
-  const page = await context.newPage();
-  page.setDefaultTimeout(20_000);
-  page.on('console', (m) => {
-    if (m.type() !== 'error') return;
-    if (/Content Security Policy/i.test(m.text())) problems.cspViolations.push(m.text());
-    problems.consoleErrors.push(m.text());
-  });
-  page.on('pageerror', (e) => problems.pageErrors.push(e.stack ?? e.message));
-  page.on('dialog', (d) => {
-    problems.dialogs.push(`${d.type()}: ${d.message()}`);
-    void d.dismiss();
-  });
-  await page.goto(session.server.url, { waitUntil: 'load' });
-  await waitForReady(page);
-  return { context, page, problems };
-}
-
-beforeAll(async () => {
-  phone = await openPhone();
 });
 
 afterAll(async () => {
-  await phone?.context.close();
+  await phone?.close();
 });
 
 type Point = { x: number; y: number };
