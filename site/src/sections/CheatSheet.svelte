@@ -2,7 +2,7 @@
   import { tick } from 'svelte';
   import { PRESETS, type Preset } from '../state/presets';
   import { store } from '../state/store.svelte';
-  import { encodeScene } from '../state/url';
+  import { sceneLink } from '../state/url';
 
   const SECTION_NAME: Record<Preset['section'], string> = {
     ray: 'ray',
@@ -11,14 +11,6 @@
     sphere: 'ray–sphere',
     geometric: 'geometric',
     precision: 'precision',
-  };
-
-  // The page's own link for each scene, written as the store writes the address bar: this page,
-  // then the scene's hash (none for the default scene). Opened anywhere, the page reads it back.
-  const here = `${location.pathname}${location.search}`;
-  const href = (p: Preset): string => {
-    const hash = encodeScene(p.scene);
-    return hash ? `${here}#${hash}` : here;
   };
 
   /** A plain click loads the scene in place; any other (new tab, window, download) is the link's. */
@@ -68,7 +60,7 @@
           <tr role="row" class:current={store.presetId === p.id}>
             <th role="rowheader" scope="row">
               <a
-                href={href(p)}
+                href={sceneLink(p.scene, location)}
                 data-cheat={p.id}
                 aria-current={store.presetId === p.id ? 'true' : undefined}
                 onclick={(e) => follow(e, p)}

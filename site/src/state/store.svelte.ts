@@ -1,7 +1,7 @@
 // The one store: the scene as Svelte 5 state (plain data, replaced on every change, never
 // mutated in place), the validated setter, and the link in the URL hash.
 import { DEFAULT_SCENE, applySet, type Path, type Scene } from './scene';
-import { decodeScene, encodeScene } from './url';
+import { decodeScene, sceneLink } from './url';
 import type { Preset } from './presets';
 import type { HandlePath, V3 } from '../views/types';
 
@@ -75,9 +75,7 @@ class SceneStore {
     if (typeof window === 'undefined') return;
     clearTimeout(this.#timer);
     this.#timer = setTimeout(() => {
-      const hash = encodeScene(this.current);
-      const url = `${location.pathname}${location.search}${hash ? '#' + hash : ''}`;
-      history.replaceState(history.state, '', url);
+      history.replaceState(history.state, '', sceneLink(this.current, location));
     }, URL_DEBOUNCE_MS);
   }
 }

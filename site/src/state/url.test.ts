@@ -13,7 +13,14 @@ import {
   type Spec,
   type Vec,
 } from './scene';
-import { MAX_HASH_LENGTH, decodeScene, encodeScene, numberToken, parseToken } from './url';
+import {
+  MAX_HASH_LENGTH,
+  decodeScene,
+  encodeScene,
+  numberToken,
+  parseToken,
+  sceneLink,
+} from './url';
 
 function numberIn(spec: Spec): fc.Arbitrary<number> {
   const finite = fc.double({ min: spec.min, max: spec.max, noNaN: true, noDefaultInfinity: true });
@@ -164,5 +171,16 @@ describe('URL codec', () => {
   it('rejects a value that is not a string', () => {
     expect(decodeScene(42).error).toEqual(expect.any(String));
     expect(decodeScene(null).scene).toBe(DEFAULT_SCENE);
+  });
+});
+
+describe('sceneLink', () => {
+  const page = { pathname: '/rayhit/', search: '?x=1' };
+  it('is the page, then the scene’s hash; the default scene has none', () => {
+    expect(sceneLink(DEFAULT_SCENE, page)).toBe('/rayhit/?x=1');
+    const moved = { ...DEFAULT_SCENE, sphere: { ...DEFAULT_SCENE.sphere, radius: 2.5 } };
+    const link = sceneLink(moved, page);
+    expect(link).toBe(`/rayhit/?x=1#${encodeScene(moved)}`);
+    expect(decodeScene(link.slice(link.indexOf('#'))).scene).toEqual(moved);
   });
 });

@@ -58,6 +58,15 @@ export function encodeScene(scene: Scene): string {
   return parts.join('&');
 }
 
+/**
+ * The page's own link for `scene`: the page's path and query, then the scene's hash (none for the
+ * default scene). The address bar (store.svelte.ts) and the cheat sheet's links are written so.
+ */
+export function sceneLink(scene: Scene, page: { pathname: string; search: string }): string {
+  const hash = encodeScene(scene);
+  return `${page.pathname}${page.search}${hash ? '#' + hash : ''}`;
+}
+
 export type Decoded = { scene: Scene; error: null } | { scene: Scene; error: string };
 
 type Field =
